@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(vigil VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VIGIL_BUILD_TESTS "GoogleTest suites, run by ctest" ON)
+option(VIGIL_BUILD_TOOLS "Host tools (vigil-solve, ...)" ON)
+option(VIGIL_BUILD_BENCH "Google Benchmark target vigil-bench (never in ctest)" ON)
+option(VIGIL_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+# Eigen is header-only: point at its folder directly so cross builds, whose
+# find-root hides the host's CMake packages, see the same headers.
+find_path(VIGIL_EIGEN_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+
+add_library(vigil_warnings INTERFACE)
+target_compile_options(vigil_warnings INTERFACE -Wall -Wextra -Werror)
+
+if(VIGIL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(planner)
+
+if(VIGIL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

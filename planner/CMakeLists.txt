@@ -1,0 +1,27 @@
+# The planner: header-only, freestanding (Eigen and OS-free standard headers).
+add_library(vigil_planner INTERFACE)
+add_library(vigil::planner ALIAS vigil_planner)
+target_include_directories(vigil_planner INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(vigil_planner SYSTEM INTERFACE ${VIGIL_EIGEN_DIR})
+# No heap inside Eigen: a dynamic allocation is an assertion failure (debug)
+# and, with EIGEN_RUNTIME_NO_MALLOC, a switch the no-heap test turns off.
+target_compile_definitions(vigil_planner INTERFACE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+
+# Code that embeds the planner as firmware does.
+add_library(vigil_freestanding INTERFACE)
+target_compile_options(vigil_freestanding INTERFACE -fno-exceptions -fno-rtti)
+
+# sizeof(Workspace) per built-in scenario, printed on every build that
+# changes the planner, and written where the README table comes from.
+add_executable(vigil-workspace-sizes tools/workspace_sizes.cpp)
+target_link_libraries(vigil-workspace-sizes PRIVATE vigil_planner vigil_freestanding vigil_warnings)
+add_custom_command(TARGET vigil-workspace-sizes POST_BUILD
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-workspace-sizes>
+          ${CMAKE_BINARY_DIR}/workspace-sizes.txt
+  COMMENT "Workspace sizes (bytes)"
+  VERBATIM)
+
+if(VIGIL_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(tools)
+endif()

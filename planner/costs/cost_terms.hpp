@@ -1,0 +1,95 @@
+#pragma once
+// Residuals of the cost terms of math.md §3 at one step, and when they are
+// active (§4).
+#include <cmath>
+
+#include "planner/costs/polyline.hpp"
+#include "planner/costs/residual.hpp"
+#include "planner/solver/game_spec.hpp"
+
+namespace vigil::planner {
+
+// Position, heading and speed sit at offsets 0..3 of both models.
+constexpr int kPx = 0, kPy = 1, kHeading = 2, kSpeed = 3;
+
+template <typename Scalar>
+bool term_active(const CostTerm<Scalar>& t, int k, const Window& owner_window) {
+  switch (t.phase) {
+    case Phase::always: return true;
+    case Phase::adversarial: return owner_window.contains(k);
+    case Phase::cooperative: return !owner_window.contains(k);
+  }
+  return false;
+}
+
+// Fills `out` with the residuals of term t at joint state x; none when the
+// term is inactive at this state (the proximity hinge outside d_prox).
+template <typename Spec>
+void term_residuals(const Spec& spec, const CostTerm<typename Spec::Scalar>& t,
+                    const typename Spec::P::State& x, ResidualPair<typename Spec::Scalar>& out) {
+  using Scalar = typename Spec::Scalar;
+  using P = typename Spec::P;
+  out.count = 0;
+  const int oi = P::state_offset[t.player];
+  switch (t.kind) {
+    case TermKind::lane_centre: {
+      const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
+      const auto near = nearest_point(spec.lanes[t.player], p);
+      if (near.interior) {
+        // Signed distance n.(p - q): affine across the segment, so exact.
+        auto& r = out.next();
+        r.value = near.normal.dot(p - near.q);
+        r.add(oi + kPx, near.normal(0));
+        r.add(oi + kPy, near.normal(1));
+      } else {
+        // At a vertex d^2 = |p - q|^2 with q fixed: two affine residuals.
+        auto& rx = out.next();
+        rx.value = p(0) - near.q(0);
+        rx.add(oi + kPx, Scalar(1));
+        auto& ry = out.next();
+        ry.value = p(1) - near.q(1);
+        ry.add(oi + kPy, Scalar(1));
+      }
+      return;
+    }
+    case TermKind::speed: {
+      auto& r = out.next();
+      r.value = x(oi + kSpeed) - t.ref;
+      r.add(oi + kSpeed, Scalar(1));
+      return;
+    }
+    case TermKind::state_ref: {
+      auto& r = out.next();
+      r.value = x(oi + t.state_index) - t.ref;
+      r.add(oi + t.state_index, Scalar(1));
+      return;
+    }
+    case TermKind::proximity: {
+      const int oj = P::state_offset[t.other];
+      const Scalar dx = x(oi + kPx) - x(oj + kPx), dy = x(oi + kPy) - x(oj + kPy);
+      const Scalar dist = std::sqrt(dx * dx + dy * dy);
+      if (!(dist < t.ref) || dist <= Scalar(0)) return;
+      auto& r = out.next();  // r = d_prox - |p_i - p_j| > 0
+      r.value = t.ref - dist;
+      r.add(oi + kPx, -dx / dist);
+      r.add(oi + kPy, -dy / dist);
+      r.add(oj + kPx, dx / dist);
+      r.add(oj + kPy, dy / dist);
+      return;
+    }
+    case TermKind::adversarial: {
+      const int oj = P::state_offset[t.other];
+      auto& rx = out.next();
+      rx.value = x(oi + kPx) - x(oj + kPx);
+      rx.add(oi + kPx, Scalar(1));
+      rx.add(oj + kPx, Scalar(-1));
+      auto& ry = out.next();
+      ry.value = x(oi + kPy) - x(oj + kPy);
+      ry.add(oi + kPy, Scalar(1));
+      ry.add(oj + kPy, Scalar(-1));
+      return;
+    }
+  }
+}
+
+}  // namespace vigil::planner

@@ -1,0 +1,133 @@
+#pragma once
+// The LQ feedback Nash step of math.md §6.4 (Basar & Olsder, Cor. 6.1) on
+// fixed-size blocks. Given every player's value function at k+1 it returns
+// the strategies u_i = -P_i dx - alpha_i at k and the value functions at k.
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <tuple>
+
+#include "planner/core/static_for.hpp"
+#include "planner/lq/lq_game.hpp"
+
+namespace vigil::planner {
+
+template <typename P>
+struct LqStepResult {
+  bool regularised = false;  // S was near-singular and got a diagonal shift
+};
+
+template <typename P>
+LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                                      ValueFunctions<P>& V /* in: k+1, out: k */, Gain<P>& gain,
+                                      Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int n = P::n, m = P::m, N = P::N;
+  Eigen::Matrix<Scalar, m, m> S;
+  Eigen::Matrix<Scalar, m, n + 1> Y;
+
+  // S_ij = b_i' Z_i[i,j] b_j + delta_ij R_ii;  Y_i = [b_i' Z_i[i,:] A | b_i' zeta_i[i] + r_i]
+  static_for<N>([&](auto I) {
+    constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+    constexpr int ni = P::state_dim[i], mi = P::control_dim[i];
+    const auto& bi = std::get<i>(lin.B);
+    const Eigen::Matrix<Scalar, mi, n> btZ =
+        bi.transpose().lazyProduct(V.Z[i].template middleRows<ni>(oi));
+    static_for<N>([&](auto J) {
+      constexpr int j = J, oj = P::state_offset[j], cj = P::control_offset[j];
+      constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+      S.template block<mi, mj>(ci, cj) =
+          btZ.template middleCols<nj>(oj).lazyProduct(std::get<j>(lin.B));
+      Y.template block<mi, nj>(ci, oj) =
+          btZ.template middleCols<nj>(oj).lazyProduct(std::get<j>(lin.A));
+    });
+    S.template block<mi, mi>(ci, ci).diagonal() += quad.R.template segment<mi>(ci);
+    Y.template block<mi, 1>(ci, n) =
+        bi.transpose().lazyProduct(V.zeta[i].template segment<ni>(oi)) +
+        quad.r.template segment<mi>(ci);
+  });
+
+  LqStepResult<P> result;
+  Eigen::PartialPivLU<Eigen::Matrix<Scalar, m, m>> lu(S);
+  // S is not symmetric; a tiny pivot means some player's best response is
+  // ill-posed at this step. Shift and count rather than divide by ~0.
+  if (!(lu.rcond() > Scalar(1e-12))) {
+    const Scalar shift = Scalar(1e-6) * (Scalar(1) + S.diagonal().cwiseAbs().maxCoeff());
+    S.diagonal().array() += shift;
+    lu.compute(S);
+    result.regularised = true;
+  }
+  const Eigen::Matrix<Scalar, m, n + 1> X = lu.solve(Y);
+  gain = X.template leftCols<n>();
+  alpha = X.col(n);
+
+  // F = A - sum_j B_j P_j and beta = -sum_j B_j alpha_j, row block by row block.
+  Eigen::Matrix<Scalar, n, n> F;
+  Eigen::Matrix<Scalar, n, 1> beta;
+  static_for<N>([&](auto J) {
+    constexpr int j = J, oj = P::state_offset[j], cj = P::control_offset[j];
+    constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+    const auto& bj = std::get<j>(lin.B);
+    F.template middleRows<nj>(oj) = -bj.lazyProduct(gain.template middleRows<mj>(cj));
+    F.template block<nj, nj>(oj, oj) += std::get<j>(lin.A);
+    beta.template segment<nj>(oj) = -bj.lazyProduct(alpha.template segment<mj>(cj));
+  });
+
+  // zeta_i = F'(zeta_i' + Z_i' beta) + l_i + P_i'(R_ii alpha_i - r_i)
+  // Z_i    = F' Z_i' F + Q_i + P_i' R_ii P_i
+  static_for<N>([&](auto I) {
+    constexpr int i = I, ci = P::control_offset[i], mi = P::control_dim[i];
+    const auto Pi = gain.template middleRows<mi>(ci);
+    const auto Ri = quad.R.template segment<mi>(ci);
+    const Eigen::Matrix<Scalar, n, 1> carried = V.zeta[i] + V.Z[i].lazyProduct(beta);
+    const Eigen::Matrix<Scalar, mi, 1> own =
+        Ri.cwiseProduct(alpha.template segment<mi>(ci)) - quad.r.template segment<mi>(ci);
+    V.zeta[i] = F.transpose().lazyProduct(carried) + quad.l[i] + Pi.transpose().lazyProduct(own);
+    const Eigen::Matrix<Scalar, n, n> ZF = V.Z[i].lazyProduct(F);
+    const Eigen::Matrix<Scalar, mi, n> RP = Ri.asDiagonal() * Pi;
+    Eigen::Matrix<Scalar, n, n> Znew = F.transpose().lazyProduct(ZF);
+    Znew.noalias() += Pi.transpose().lazyProduct(RP);
+    Znew += quad.Q[i];
+    // Keep Z exactly symmetric so round-off does not accumulate over K steps.
+    V.Z[i] = Scalar(0.5) * (Znew + Znew.transpose());
+  });
+  return result;
+}
+
+// The feedback first-order conditions along a trajectory with strategies
+// fixed (math.md §6.5): with lambda_i = dJ_i/dx_k under everyone's feedback,
+//   grad_i,k  = r_i + b_i' lambda_i,k+1[i]               (zero at a feedback Nash point)
+//   lambda_i,k = l_i + (A - sum_{j != i} B_j P_j)' lambda_i,k+1.
+// Returns sum_i |grad_i,k|^2 and steps `lambda` from k+1 to k.
+template <typename P>
+typename P::Scalar feedback_gradient_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                                          const Gain<P>& gain,
+                                          std::array<Eigen::Matrix<typename P::Scalar, P::n, 1>,
+                                                     P::N>& lambda) {
+  using Scalar = typename P::Scalar;
+  constexpr int n = P::n, m = P::m, N = P::N;
+  Scalar sq = Scalar(0);
+  static_for<N>([&](auto I) {
+    constexpr int i = I;
+    // bt_lambda_j = b_j' lambda_i[j] for every j: the control-space sensitivity.
+    Eigen::Matrix<Scalar, m, 1> bt_lambda;
+    Eigen::Matrix<Scalar, n, 1> next = quad.l[i];
+    static_for<N>([&](auto J) {
+      constexpr int j = J, oj = P::state_offset[j], cj = P::control_offset[j];
+      constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+      const auto lam_j = lambda[i].template segment<nj>(oj);
+      bt_lambda.template segment<mj>(cj) = std::get<j>(lin.B).transpose().lazyProduct(lam_j);
+      next.template segment<nj>(oj) += std::get<j>(lin.A).transpose().lazyProduct(lam_j);
+    });
+    constexpr int ci = P::control_offset[i], mi = P::control_dim[i];
+    const Eigen::Matrix<Scalar, mi, 1> g =
+        quad.r.template segment<mi>(ci) + bt_lambda.template segment<mi>(ci);
+    sq += g.squaredNorm();
+    // Others' feedback: - sum_{j != i} P_j' b_j' lambda_i[j]
+    bt_lambda.template segment<mi>(ci).setZero();
+    next.noalias() -= gain.transpose().lazyProduct(bt_lambda);
+    lambda[i] = next;
+  });
+  return sq;
+}
+
+}  // namespace vigil::planner

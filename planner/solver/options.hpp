@@ -1,0 +1,23 @@
+#pragma once
+// Tuning of the ILQ iteration and the augmented Lagrangian (math.md §5, §6).
+
+namespace vigil::planner {
+
+template <typename Scalar>
+struct SolverOptions {
+  int max_iterations = 200;        // ILQ iterations over all outer iterations
+  int max_inner_iterations = 40;   // per augmented-Lagrangian outer iteration
+  int max_outer_iterations = 12;
+  int max_halvings = 10;           // line-search step halvings before giving up on a step
+  Scalar tol_x = Scalar(1e-3);     // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
+  Scalar tol_merit = Scalar(1e-10);  // or: squared first-order residual below this
+  Scalar tol_constraint = Scalar(1e-3);  // success: max c <= this (m, m/s, rad)
+  Scalar mu_initial = Scalar(10);
+  Scalar mu_growth = Scalar(10);
+  Scalar mu_max = Scalar(1e6);     // the cap; a violation left at the cap is "infeasible"
+  // A row's mu grows only when its violation did not shrink by this factor.
+  Scalar violation_shrink = Scalar(0.25);
+  Scalar divergence_bound = Scalar(1e6);  // |x| beyond this counts as diverged
+};
+
+}  // namespace vigil::planner

@@ -1,0 +1,38 @@
+#pragma once
+#include <array>
+
+#include "planner/core/status.hpp"
+
+namespace vigil::planner {
+
+// What one solve did. The merit history is bounded at compile time; entries
+// past MaxMerit are counted in merit_dropped, never written.
+template <typename Scalar, int N, int MaxMerit = 64>
+struct SolveStats {
+  static constexpr int kMaxMerit = MaxMerit;
+  SolveStatus status = SolveStatus::invalid_input;
+  InputError input_error = InputError::none;
+  int iterations = 0;        // ILQ iterations, summed over outer iterations
+  int outer_iterations = 0;  // augmented-Lagrangian multiplier updates
+  int backtracks = 0;        // line-search halvings
+  int line_search_failures = 0;  // steps taken after max_halvings without merit decrease
+  int regularised_steps = 0;     // LQ steps whose S needed a diagonal shift
+  bool warm_started = false;
+  Scalar max_violation = Scalar(0);  // max over rows and steps 0..K of c (<= 0 feasible)
+  int worst_row = -1;
+  int worst_step = -1;
+  Scalar merit = Scalar(0);  // squared feedback first-order residual at the returned iterate
+  std::array<Scalar, N> cost{};  // J_i, game cost only
+  std::array<Scalar, MaxMerit> merit_history{};
+  int merit_count = 0;
+  int merit_dropped = 0;
+
+  void push_merit(Scalar v) {
+    if (merit_count < MaxMerit)
+      merit_history[merit_count++] = v;
+    else
+      ++merit_dropped;
+  }
+};
+
+}  // namespace vigil::planner

@@ -1,0 +1,78 @@
+#pragma once
+// Linearise the joint dynamics and quadraticise every player's cost at one
+// step (math.md §6.2-3), including the owners' augmented-Lagrangian terms.
+#include <tuple>
+
+#include "planner/constraints/constraint_rows.hpp"
+#include "planner/core/static_for.hpp"
+#include "planner/costs/cost_terms.hpp"
+#include "planner/dynamics/integrator.hpp"
+#include "planner/lq/lq_game.hpp"
+#include "planner/solver/game_spec.hpp"
+
+namespace vigil::planner {
+
+enum class Order { value, gradient, hessian };
+
+// x_{k+1} = f(x_k, u_k) for all players; A and B blocks when lin != nullptr.
+template <typename Spec>
+void joint_step(const Spec& spec, const typename Spec::P::State& x,
+                const typename Spec::P::Control& u, typename Spec::P::State& x_next,
+                LinearModel<typename Spec::P>* lin) {
+  using P = typename Spec::P;
+  static_for<P::N>([&](auto I) {
+    constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+    using M = typename P::template Model<i>;
+    const typename M::State xi = x.template segment<M::kStates>(oi);
+    const typename M::Control ui = u.template segment<M::kControls>(ci);
+    typename M::State xn;
+    discrete_step(std::get<i>(spec.models), spec.discretisation, spec.dt_s, xi, ui, xn,
+                  lin ? &std::get<i>(lin->A) : nullptr, lin ? &std::get<i>(lin->B) : nullptr);
+    x_next.template segment<M::kStates>(oi) = xn;
+  });
+}
+
+// Every player's cost model at step k (u == nullptr at the terminal step K).
+// Multipliers and penalties enter only for k >= 1: x_0 is fixed.
+template <typename Spec, typename Row>
+void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
+                  const typename Spec::P::Control* u, const Row* lambda, const Row* mu, Order order,
+                  QuadraticModel<typename Spec::P>& q) {
+  using Scalar = typename Spec::Scalar;
+  using P = typename Spec::P;
+  q.set_zero();
+  const bool grad = order != Order::value;
+  const bool hess = order == Order::hessian;
+  ResidualPair<Scalar> res;
+  for (int t = 0; t < spec.num_terms; ++t) {
+    const auto& term = spec.terms[t];
+    if (!term_active(term, k, spec.window[term.player])) continue;
+    term_residuals(spec, term, x, res);
+    for (int a = 0; a < res.count; ++a)
+      accumulate(res.r[a], term.weight, q.value[term.player], grad ? &q.l[term.player] : nullptr,
+                 hess ? &q.Q[term.player] : nullptr);
+  }
+  if (lambda != nullptr && k >= 1) {
+    for (int r = 0; r < spec.num_rows; ++r) {
+      const auto& row = spec.rows[r];
+      const auto c = constraint_value(spec, row, x);
+      accumulate_penalty(c, (*lambda)[r], (*mu)[r], q.value[row.owner],
+                         grad ? &q.l[row.owner] : nullptr, hess ? &q.Q[row.owner] : nullptr);
+    }
+  }
+  if (u != nullptr) {
+    // 1/2 u_i' R_ii u_i with R diagonal: gradient R u, Hessian R.
+    q.r = spec.input_weight.cwiseProduct(*u);
+    q.R = spec.input_weight;
+    for (int i = 0; i < P::N; ++i) {
+      const auto ui = u->segment(P::control_offset[i], P::control_dim[i]);
+      const auto wi = spec.input_weight.segment(P::control_offset[i], P::control_dim[i]);
+      q.value[i] += Scalar(0.5) * ui.cwiseProduct(wi).dot(ui);
+    }
+    if (hess) q.R.array() += spec.control_regularisation;
+  }
+  if (hess && spec.state_regularisation != Scalar(0))
+    for (int i = 0; i < P::N; ++i) q.Q[i].diagonal().array() += spec.state_regularisation;
+}
+
+}  // namespace vigil::planner

@@ -1,0 +1,57 @@
+#pragma once
+// All memory of one solver instance (style.md: one Workspace, sized at
+// compile time). The returned solution and the warm start both live here.
+#include <Eigen/Core>
+#include <array>
+
+#include "planner/lq/lq_game.hpp"
+#include "planner/solver/solve_stats.hpp"
+
+namespace vigil::planner {
+
+template <typename P>
+struct Trajectory {
+  std::array<typename P::State, P::K + 1> x;  // x[0] = x_0
+  std::array<typename P::Control, P::K> u;
+};
+
+template <typename Spec, int MaxMerit = 64>
+struct Workspace {
+  using P = typename Spec::P;
+  using Scalar = typename P::Scalar;
+  static constexpr int K = P::K;
+  static constexpr int kRows = Spec::kMaxRows;
+
+  // The solution: the operating point and its feedback strategy
+  // gamma_k(z) = u_k - P_k (z - x_k).
+  Trajectory<P> solution;
+  std::array<Gain<P>, K> gain;
+  std::array<typename P::Control, K> alpha;  // feed-forward of the last LQ step
+
+  // Line-search trial, and the LQ step computed at it in the same backward
+  // sweep that measures its merit (kept only if the trial is accepted).
+  Trajectory<P> candidate;
+  std::array<Gain<P>, K> candidate_gain;
+  std::array<typename P::Control, K> candidate_alpha;
+  Trajectory<P> best;       // least-violating iterate seen
+  std::array<Gain<P>, K> best_gain;
+  Scalar best_violation = Scalar(0);
+
+  std::array<std::array<Scalar, kRows>, K + 1> lambda;  // multipliers, one per row and step
+  std::array<Scalar, kRows> mu;                       // penalty, one per row
+  std::array<Scalar, kRows> row_violation;            // max over steps, last outer iteration
+
+  // Backward-pass scratch: value functions and first-order sensitivities.
+  ValueFunctions<P> value;
+  // lambda_i = dJ_i/dx under the gains the merit is measured with: the
+  // previous step's gains and the new ones.
+  std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity_old;
+  std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity_new;
+  QuadraticModel<P> quad;
+  LinearModel<P> lin;
+
+  SolveStats<Scalar, P::N, MaxMerit> stats;
+  bool has_solution = false;  // a solution exists to warm-start from
+};
+
+}  // namespace vigil::planner

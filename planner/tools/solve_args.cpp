@@ -1,0 +1,69 @@
+#include "solve_args.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace vigil::tools {
+
+const char* const kSolveUsage =
+    "usage: vigil-solve --scenario oncoming|intersection|merge --t-adv SECONDS\n"
+    "                   [--steps 100|150] [--warm-start FILE.json] [--max-iterations N]\n"
+    "                   --out FILE.json\n";
+
+namespace {
+
+bool parse_double(const char* s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s, &end);
+  return end != s && *end == '\0' && std::isfinite(v);
+}
+
+bool parse_int(const char* s, int& v) {
+  char* end = nullptr;
+  const long l = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || l < -1000000 || l > 1000000) return false;
+  v = int(l);
+  return true;
+}
+
+}  // namespace
+
+std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args) {
+  bool have_t_adv = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") return "help";
+    if (i + 1 >= argc) return "option " + flag + " needs a value";
+    const char* value = argv[++i];
+    if (flag == "--scenario") {
+      args.scenario = value;
+      if (args.scenario != "oncoming" && args.scenario != "intersection" &&
+          args.scenario != "merge")
+        return "unknown scenario \"" + args.scenario + "\" (oncoming, intersection, merge)";
+    } else if (flag == "--t-adv") {
+      if (!parse_double(value, args.t_adv_s))
+        return "--t-adv needs a number of seconds, got \"" + std::string(value) + "\"";
+      have_t_adv = true;
+    } else if (flag == "--steps") {
+      if (!parse_int(value, args.steps) || (args.steps != 100 && args.steps != 150))
+        return "--steps must be 100 or 150 (horizons are fixed at compile time), got \"" +
+               std::string(value) + "\"";
+    } else if (flag == "--warm-start") {
+      args.warm_start = value;
+    } else if (flag == "--max-iterations") {
+      if (!parse_int(value, args.max_iterations) || args.max_iterations < 1)
+        return "--max-iterations needs a positive integer, got \"" + std::string(value) + "\"";
+    } else if (flag == "--out") {
+      args.out = value;
+    } else {
+      return "unknown option " + flag;
+    }
+  }
+  if (args.scenario.empty()) return "--scenario is required";
+  if (!have_t_adv) return "--t-adv is required";
+  if (args.out.empty()) return "--out is required";
+  return {};
+}
+
+}  // namespace vigil::tools
