@@ -2,6 +2,7 @@
 // ILQGames with an augmented Lagrangian (math.md §5-§7), on a caller-owned
 // Workspace. Anytime: the caller's deadline is polled before every iteration
 // and line-search trial, and the best iterate so far is always returned.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -95,6 +96,7 @@ class IlqSolver {
       joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
       quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian,
                    ws.quad);
+      ws.quad.R.array() += ws.damping;
       if (gain_in)
         out.merit_old += feedback_gradient_step(ws.lin, ws.quad, (*gain_in)[k], ws.sensitivity_old);
       const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, gain_out[k], alpha_out[k]);
@@ -148,9 +150,16 @@ class IlqSolver {
 
   // ILQ iterations at fixed multipliers until the trajectory stops moving.
   // On entry ws.gain/ws.alpha hold the LQ step at ws.solution.
+  //
+  // Step control: a few halvings of the feed-forward first; if the merit
+  // still does not fall, the LQ direction itself is poor (far from the
+  // equilibrium, strongly coupled players), so the control Hessians are
+  // damped (Levenberg-Marquardt on R_ii), which shortens and turns the step,
+  // and the LQ step is recomputed at the same point. Success at a full step
+  // relaxes the damping again.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
-                           Scalar& merit0) {
+                           Scalar& merit0, Scalar tol_x) {
     Stats& st = ws.stats;
     for (int it = 0; it < opt.max_inner_iterations; ++it) {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
@@ -160,28 +169,40 @@ class IlqSolver {
       st.push_merit(merit0);
       if (merit0 <= opt.tol_merit) return Inner::converged;
 
-      Scalar eta = Scalar(1);
       bool accepted = false, finite_any = false;
-      for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
-        if (h > 0) ++st.backtracks;
-        if (deadline.expired()) return Inner::deadline;
-        if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, ws.candidate)) continue;
-        const Sweep trial =
-            sweep(spec, ws, ws.candidate, &ws.gain, ws.candidate_gain, ws.candidate_alpha);
-        if (!trial.finite) continue;
-        finite_any = true;
-        if (trial.merit_old < merit0) {
-          accepted = true;
-          const Scalar change = max_change(ws.candidate, ws.solution);
-          accept_candidate(ws);
-          merit0 = trial.merit_new;
-          if (change < opt.tol_x && eta == Scalar(1)) return Inner::converged;
-          break;
+      for (int attempt = 0; attempt <= opt.max_damping_increases && !accepted; ++attempt) {
+        if (attempt > 0) {
+          if (deadline.expired()) return Inner::deadline;
+          ws.damping = std::max(opt.damping_min, ws.damping * opt.damping_growth);
+          ++st.damping_increases;
+          const Sweep again = sweep_solution(spec, ws);
+          if (!again.finite) return Inner::diverged;
+          merit0 = again.merit_new;
+        }
+        Scalar eta = Scalar(1);
+        for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
+          if (h > 0) ++st.backtracks;
+          if (deadline.expired()) return Inner::deadline;
+          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, ws.candidate)) continue;
+          const Sweep trial =
+              sweep(spec, ws, ws.candidate, &ws.gain, ws.candidate_gain, ws.candidate_alpha);
+          if (!trial.finite) continue;
+          finite_any = true;
+          if (trial.merit_old < merit0) {
+            accepted = true;
+            const Scalar change = max_change(ws.candidate, ws.solution);
+            accept_candidate(ws);
+            merit0 = trial.merit_new;
+            if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
+            if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
+            if (change < tol_x && eta == Scalar(1)) return Inner::converged;
+            break;
+          }
         }
       }
       if (!finite_any) return Inner::diverged;
       if (!accepted) {
-        // No decrease even at the smallest step: the iterate is as good as this
+        // No decrease at any step or damping: the iterate is as good as this
         // linearisation can make it. Stop rather than wander.
         ++st.line_search_failures;
         return Inner::converged;
@@ -214,10 +235,15 @@ class IlqSolver {
     for (auto& v : ws.row_violation) v = std::numeric_limits<Scalar>::infinity();
     ws.best_violation = std::numeric_limits<Scalar>::infinity();
     if (!warm) ws.mu.fill(opt.mu_initial);
+    ws.damping = Scalar(0);
 
     const bool starts_violated = first_state_violates(spec, opt);
     SolveStatus status = SolveStatus::max_iterations;
     std::array<Scalar, Spec::kMaxRows> row_now{};
+    // Inexact augmented Lagrangian: while constraints are still far from met,
+    // the inner loop stops at a looser trajectory tolerance; only the last
+    // solve before success is held to tol_x.
+    Scalar tol_inner = opt.tol_x_loose;
     for (int outer = 0;; ++outer) {
       // The LQ step at the solution under this outer iteration's multipliers.
       const Sweep start = sweep_solution(spec, ws);
@@ -226,7 +252,7 @@ class IlqSolver {
         break;
       }
       Scalar merit0 = start.merit_new;
-      const Inner inner = inner_solve(spec, ws, opt, deadline, merit0);
+      const Inner inner = inner_solve(spec, ws, opt, deadline, merit0, tol_inner);
       const auto v = max_violation(spec, ws.solution, 0, &row_now);
       keep_if_best(spec, ws, v.max);
       if (inner == Inner::deadline) { status = SolveStatus::deadline; break; }
@@ -236,9 +262,14 @@ class IlqSolver {
         break;
       }
       if (inner == Inner::converged && v.max <= opt.tol_constraint) {
-        status = SolveStatus::converged;
-        break;
+        if (tol_inner <= opt.tol_x) {
+          status = SolveStatus::converged;
+          break;
+        }
+        tol_inner = opt.tol_x;  // feasible: polish at the same multipliers
+        continue;
       }
+      tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));
       if (starts_violated) { status = SolveStatus::infeasible; break; }
       // At the cap, a row still violated cannot be pushed further.
       bool capped = false;

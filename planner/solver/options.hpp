@@ -8,8 +8,12 @@ struct SolverOptions {
   int max_iterations = 200;        // ILQ iterations over all outer iterations
   int max_inner_iterations = 40;   // per augmented-Lagrangian outer iteration
   int max_outer_iterations = 12;
-  int max_halvings = 10;           // line-search step halvings before giving up on a step
+  int max_halvings = 3;            // feed-forward halvings per LQ step before damping it
+  int max_damping_increases = 6;   // Levenberg-Marquardt increases per iteration
+  Scalar damping_min = Scalar(1);  // first damping added to R_ii (cost units per (control unit)^2)
+  Scalar damping_growth = Scalar(10);
   Scalar tol_x = Scalar(1e-3);     // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
+  Scalar tol_x_loose = Scalar(5e-2);  // inner tolerance while constraints are far from met
   Scalar tol_merit = Scalar(1e-10);  // or: squared first-order residual below this
   Scalar tol_constraint = Scalar(1e-3);  // success: max c <= this (m, m/s, rad)
   Scalar mu_initial = Scalar(10);

@@ -16,6 +16,7 @@ struct SolveStats {
   int outer_iterations = 0;  // augmented-Lagrangian multiplier updates
   int backtracks = 0;        // line-search halvings
   int line_search_failures = 0;  // steps taken after max_halvings without merit decrease
+  int damping_increases = 0;     // Levenberg-Marquardt increases of the control Hessians
   int regularised_steps = 0;     // LQ steps whose S needed a diagonal shift
   bool warm_started = false;
   Scalar max_violation = Scalar(0);  // max over rows and steps 0..K of c (<= 0 feasible)

@@ -50,6 +50,7 @@ struct Workspace {
   QuadraticModel<P> quad;
   LinearModel<P> lin;
 
+  Scalar damping = Scalar(0);  // Levenberg-Marquardt term on R_ii, adapted per iteration
   SolveStats<Scalar, P::N, MaxMerit> stats;
   bool has_solution = false;  // a solution exists to warm-start from
 };
