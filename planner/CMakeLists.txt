@@ -25,3 +25,7 @@ add_custom_command(TARGET vigil-workspace-sizes POST_BUILD
 if(VIGIL_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(tools)
 endif()
+
+if(VIGIL_BUILD_BENCH AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(bench)
+endif()

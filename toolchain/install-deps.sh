@@ -11,19 +11,26 @@ packages=(
   python3-matplotlib python3-numpy
 )
 
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install-deps.sh: run as root (apt-get needs it)" >&2
-  exit 1
-fi
-
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# --check: only report whether everything is present (exit 1 if not).
+if [ "${1:-}" = "--check" ]; then
+  [ ${#missing[@]} -eq 0 ] && exit 0
+  echo "missing: ${missing[*]}"
+  exit 1
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps.sh: all ${#packages[@]} packages present"
   exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: run as root (apt-get needs it)" >&2
+  exit 1
 fi
 
 echo "install-deps.sh: installing ${missing[*]}"

@@ -1,0 +1,28 @@
+#pragma once
+// Floating-point operations of one lq_feedback_nash_step, counted from the
+// block sizes it multiplies (a multiply-add is 2 flops), so the benchmark
+// can report achieved GFLOP/s of the backward pass.
+namespace vigil::bench {
+
+template <typename P>
+constexpr double lq_step_flops() {
+  const double n = P::n, m = P::m;
+  double f = 0;
+  for (int i = 0; i < P::N; ++i) {
+    const double ni = P::state_dim[i], mi = P::control_dim[i];
+    f += 2 * mi * ni * n;  // b_i' Z_i[i,:]
+    for (int j = 0; j < P::N; ++j) {
+      const double nj = P::state_dim[j], mj = P::control_dim[j];
+      f += 2 * mi * nj * mj + 2 * mi * nj * nj;  // S_ij, Y_ij
+    }
+  }
+  f += 2.0 / 3.0 * m * m * m + 2 * m * m * (n + 1);  // LU and solve
+  for (int j = 0; j < P::N; ++j) f += 2.0 * P::state_dim[j] * P::control_dim[j] * (n + 1);  // F, beta
+  for (int i = 0; i < P::N; ++i) {
+    const double mi = P::control_dim[i];
+    f += 4 * n * n * n + 2 * mi * n * n + 6 * n * n;  // F' Z F, P' R P, zeta
+  }
+  return f;
+}
+
+}  // namespace vigil::bench

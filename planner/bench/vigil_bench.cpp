@@ -1,0 +1,123 @@
+// vigil-bench: cold solves, warm re-solves and the LQ backward pass of the
+// built-in games (Release, one thread). Prints numbers; asserts nothing.
+#include <benchmark/benchmark.h>
+
+#include "lq_flops.hpp"
+#include "planner/scenarios/intersection.hpp"
+#include "planner/scenarios/merge.hpp"
+#include "planner/scenarios/oncoming.hpp"
+#include "planner/solver/ilq_solver.hpp"
+#include "planner/solver/warm_start.hpp"
+
+namespace {
+
+using namespace vigil::planner;
+
+template <typename Spec>
+struct Game {
+  using Solver = IlqSolver<Spec>;
+  static inline typename Solver::WS ws;
+  static inline typename Solver::WS warm;  // solved once, copied before each re-solve
+  static inline Spec spec;
+};
+
+template <typename Spec>
+void report(benchmark::State& state, int iterations_total, const SolveStats<double, Spec::N>& st) {
+  const double runs = double(state.iterations());
+  state.counters["iterations"] = double(iterations_total) / runs;
+  state.counters["time_per_iteration"] = benchmark::Counter(
+      double(iterations_total), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["status_converged"] = st.status == SolveStatus::converged ? 1 : 0;
+  state.counters["max_violation"] = double(st.max_violation);
+}
+
+template <typename Spec>
+void cold(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
+  using G = Game<Spec>;
+  G::spec = make(steps_before(t_adv_s, 0.1));
+  SolverOptions<double> opt;
+  int its = 0;
+  for (auto _ : state) {
+    const auto& st = G::Solver::solve(G::spec, G::ws, opt);
+    its += st.iterations;
+    benchmark::DoNotOptimize(G::ws.solution.x[Spec::P::K](0));
+  }
+  report<Spec>(state, its, G::ws.stats);
+}
+
+// One receding-horizon step: the plan of the previous cycle shifted by one
+// step, x_0 moved to where the plan said the game would be, re-solved.
+template <typename Spec>
+void warm(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
+  using G = Game<Spec>;
+  G::spec = make(steps_before(t_adv_s, 0.1));
+  SolverOptions<double> opt;
+  G::Solver::solve(G::spec, G::warm, opt);
+  Spec shifted = G::spec;
+  shifted.x0 = G::warm.solution.x[1];
+  shift_solution(shifted, G::warm, 1);
+  int its = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    G::ws = G::warm;
+    state.ResumeTiming();
+    const auto& st = G::Solver::resolve(shifted, G::ws, opt);
+    its += st.iterations;
+    benchmark::DoNotOptimize(G::ws.solution.x[Spec::P::K](0));
+  }
+  report<Spec>(state, its, G::ws.stats);
+}
+
+// The LQ feedback Nash recursion alone over the K steps of a solved game's
+// linearisation: achieved GFLOP/s of the backward pass.
+template <typename Spec>
+void backward(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
+  using G = Game<Spec>;
+  using P = typename Spec::P;
+  constexpr int K = P::K;
+  G::spec = make(steps_before(t_adv_s, 0.1));
+  SolverOptions<double> opt;
+  G::Solver::solve(G::spec, G::ws, opt);
+  static std::array<LinearModel<P>, K> lin;
+  static std::array<QuadraticModel<P>, K + 1> quad;
+  typename P::State xn;
+  for (int k = 0; k < K; ++k) {
+    joint_step(G::spec, G::ws.solution.x[k], G::ws.solution.u[k], xn, &lin[k]);
+    quadraticise(G::spec, k, G::ws.solution.x[k], &G::ws.solution.u[k], &G::ws.lambda[k],
+                 &G::ws.mu, Order::hessian, quad[k]);
+  }
+  quadraticise(G::spec, K, G::ws.solution.x[K], static_cast<const typename P::Control*>(nullptr),
+               &G::ws.lambda[K], &G::ws.mu, Order::hessian, quad[K]);
+  static ValueFunctions<P> V;
+  for (auto _ : state) {
+    for (int i = 0; i < P::N; ++i) {
+      V.Z[i] = quad[K].Q[i];
+      V.zeta[i] = quad[K].l[i];
+    }
+    for (int k = K - 1; k >= 0; --k)
+      lq_feedback_nash_step(lin[k], quad[k], V, G::ws.candidate_gain[k], G::ws.candidate_alpha[k]);
+    benchmark::DoNotOptimize(G::ws.candidate_gain[0](0, 0));
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      vigil::bench::lq_step_flops<P>() * K * 1e-9 * double(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+using namespace vigil::planner::scenario;
+
+#define VIGIL_BENCH_GAME(name, make, t_adv)                                   \
+  BENCHMARK_CAPTURE(cold, name, make, t_adv)->Unit(benchmark::kMillisecond);   \
+  BENCHMARK_CAPTURE(warm, name, make, t_adv)->Unit(benchmark::kMillisecond);   \
+  BENCHMARK_CAPTURE(backward, name, make, t_adv)->Unit(benchmark::kMillisecond);
+
+// The T_adv of each game is the middle of its sweep (scenarios.md).
+VIGIL_BENCH_GAME(oncoming_K100_tadv2.5, (&oncoming<double, 100>), 2.5)
+VIGIL_BENCH_GAME(oncoming_K150_tadv2.5, (&oncoming<double, 150>), 2.5)
+VIGIL_BENCH_GAME(intersection_K100_tadv0.5, (&intersection<double, 100>), 0.5)
+VIGIL_BENCH_GAME(intersection_K150_tadv0.5, (&intersection<double, 150>), 0.5)
+VIGIL_BENCH_GAME(merge_K100_tadv1, (&merge<double, 100>), 1.0)
+VIGIL_BENCH_GAME(merge_K150_tadv1, (&merge<double, 150>), 1.0)
+
+}  // namespace
+
+BENCHMARK_MAIN();
