@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(VIGIL_BUILD_TESTS "GoogleTest suites, run by ctest" ON)
 option(VIGIL_BUILD_TOOLS "Host tools (vigil-solve, ...)" ON)
 option(VIGIL_BUILD_BENCH "Google Benchmark target vigil-bench (never in ctest)" ON)
+option(VIGIL_LONG_TESTS "Whole-game tests that take minutes under sanitizers" ON)
 option(VIGIL_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 # Eigen is header-only: point at its folder directly so cross builds, whose

@@ -17,7 +17,8 @@ constexpr double lq_step_flops() {
     }
   }
   f += 2.0 / 3.0 * m * m * m + 2 * m * m * (n + 1);  // LU and solve
-  for (int j = 0; j < P::N; ++j) f += 2.0 * P::state_dim[j] * P::control_dim[j] * (n + 1);  // F, beta
+  for (int j = 0; j < P::N; ++j)
+    f += 2.0 * P::state_dim[j] * P::control_dim[j] * (n + 1);  // F, beta
   for (int i = 0; i < P::N; ++i) {
     const double mi = P::control_dim[i];
     f += 4 * n * n * n + 2 * mi * n * n + 6 * n * n;  // F' Z F, P' R P, zeta

@@ -83,38 +83,39 @@ void backward(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
   typename P::State xn;
   for (int k = 0; k < K; ++k) {
     joint_step(G::spec, G::ws.solution.x[k], G::ws.solution.u[k], xn, &lin[k]);
-    quadraticise(G::spec, k, G::ws.solution.x[k], &G::ws.solution.u[k], &G::ws.lambda[k],
-                 &G::ws.mu, Order::hessian, quad[k]);
+    quadraticise(G::spec, k, G::ws.solution.x[k], &G::ws.solution.u[k], &G::ws.lambda[k], &G::ws.mu,
+                 Order::hessian, quad[k]);
   }
   quadraticise(G::spec, K, G::ws.solution.x[K], static_cast<const typename P::Control*>(nullptr),
                &G::ws.lambda[K], &G::ws.mu, Order::hessian, quad[K]);
   static ValueFunctions<P> V;
+  static std::array<Gain<P>, K> gain;
+  static std::array<typename P::Control, K> alpha;
   for (auto _ : state) {
     for (int i = 0; i < P::N; ++i) {
       V.Z[i] = quad[K].Q[i];
       V.zeta[i] = quad[K].l[i];
     }
-    for (int k = K - 1; k >= 0; --k)
-      lq_feedback_nash_step(lin[k], quad[k], V, G::ws.candidate_gain[k], G::ws.candidate_alpha[k]);
-    benchmark::DoNotOptimize(G::ws.candidate_gain[0](0, 0));
+    for (int k = K - 1; k >= 0; --k) lq_feedback_nash_step(lin[k], quad[k], V, gain[k], alpha[k]);
+    benchmark::DoNotOptimize(gain[0](0, 0));
   }
-  state.counters["GFLOP/s"] = benchmark::Counter(
-      vigil::bench::lq_step_flops<P>() * K * 1e-9 * double(state.iterations()),
-      benchmark::Counter::kIsRate);
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(vigil::bench::lq_step_flops<P>() * K * 1e-9 * double(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 using namespace vigil::planner::scenario;
 
-#define VIGIL_BENCH_GAME(name, make, t_adv)                                   \
-  BENCHMARK_CAPTURE(cold, name, make, t_adv)->Unit(benchmark::kMillisecond);   \
-  BENCHMARK_CAPTURE(warm, name, make, t_adv)->Unit(benchmark::kMillisecond);   \
+#define VIGIL_BENCH_GAME(name, make, t_adv)                                  \
+  BENCHMARK_CAPTURE(cold, name, make, t_adv)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(warm, name, make, t_adv)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(backward, name, make, t_adv)->Unit(benchmark::kMillisecond);
 
 // The T_adv of each game is the middle of its sweep (scenarios.md).
-VIGIL_BENCH_GAME(oncoming_K100_tadv2.5, (&oncoming<double, 100>), 2.5)
-VIGIL_BENCH_GAME(oncoming_K150_tadv2.5, (&oncoming<double, 150>), 2.5)
-VIGIL_BENCH_GAME(intersection_K100_tadv0.5, (&intersection<double, 100>), 0.5)
-VIGIL_BENCH_GAME(intersection_K150_tadv0.5, (&intersection<double, 150>), 0.5)
+VIGIL_BENCH_GAME(oncoming_K100_tadv2 .5, (&oncoming<double, 100>), 2.5)
+VIGIL_BENCH_GAME(oncoming_K150_tadv2 .5, (&oncoming<double, 150>), 2.5)
+VIGIL_BENCH_GAME(intersection_K100_tadv0 .5, (&intersection<double, 100>), 0.5)
+VIGIL_BENCH_GAME(intersection_K150_tadv0 .5, (&intersection<double, 150>), 0.5)
 VIGIL_BENCH_GAME(merge_K100_tadv1, (&merge<double, 100>), 1.0)
 VIGIL_BENCH_GAME(merge_K150_tadv1, (&merge<double, 150>), 1.0)
 

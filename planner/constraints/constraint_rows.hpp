@@ -32,11 +32,10 @@ Residual<typename Spec::Scalar> constraint_value(const Spec& spec,
       }
       return c;
     }
-    case RowKind::lane: {  // c = d_l(p) - d_lane
+    case RowKind::lane: {  // c = d_l(p) - d_lane, d_lane = row.bound
       const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
-      const auto& lane = spec.lanes[row.owner];
-      const auto near = nearest_point(lane, p);
-      c.value = near.distance_m - lane.half_width_m;
+      const auto near = nearest_point(spec.lanes[row.owner], p);
+      c.value = near.distance_m - row.bound;
       if (near.distance_m > Scalar(0)) {
         c.add(oi + kPx, (p(0) - near.q(0)) / near.distance_m);
         c.add(oi + kPy, (p(1) - near.q(1)) / near.distance_m);

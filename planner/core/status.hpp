@@ -27,24 +27,36 @@ enum class InputError : std::uint8_t {
 
 constexpr const char* to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::infeasible: return "infeasible";
-    case SolveStatus::max_iterations: return "max_iterations";
-    case SolveStatus::deadline: return "deadline";
-    case SolveStatus::diverged: return "diverged";
-    case SolveStatus::invalid_input: return "invalid_input";
+    case SolveStatus::converged:
+      return "converged";
+    case SolveStatus::infeasible:
+      return "infeasible";
+    case SolveStatus::max_iterations:
+      return "max_iterations";
+    case SolveStatus::deadline:
+      return "deadline";
+    case SolveStatus::diverged:
+      return "diverged";
+    case SolveStatus::invalid_input:
+      return "invalid_input";
   }
   return "unknown";
 }
 
 constexpr const char* to_string(InputError e) {
   switch (e) {
-    case InputError::none: return "none";
-    case InputError::non_finite_state: return "non_finite_state";
-    case InputError::bad_lane: return "bad_lane";
-    case InputError::bad_window: return "bad_window";
-    case InputError::bad_parameter: return "bad_parameter";
-    case InputError::initial_state_violates: return "initial_state_violates";
+    case InputError::none:
+      return "none";
+    case InputError::non_finite_state:
+      return "non_finite_state";
+    case InputError::bad_lane:
+      return "bad_lane";
+    case InputError::bad_window:
+      return "bad_window";
+    case InputError::bad_parameter:
+      return "bad_parameter";
+    case InputError::initial_state_violates:
+      return "initial_state_violates";
   }
   return "unknown";
 }

@@ -15,9 +15,12 @@ constexpr int kPx = 0, kPy = 1, kHeading = 2, kSpeed = 3;
 template <typename Scalar>
 bool term_active(const CostTerm<Scalar>& t, int k, const Window& owner_window) {
   switch (t.phase) {
-    case Phase::always: return true;
-    case Phase::adversarial: return owner_window.contains(k);
-    case Phase::cooperative: return !owner_window.contains(k);
+    case Phase::always:
+      return true;
+    case Phase::adversarial:
+      return owner_window.contains(k);
+    case Phase::cooperative:
+      return !owner_window.contains(k);
   }
   return false;
 }

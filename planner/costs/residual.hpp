@@ -13,9 +13,9 @@ template <typename Scalar>
 struct Residual {
   static constexpr int kMaxEntries = 4;
   Scalar value = Scalar(0);
-  int count = 0;                             // non-zero gradient entries
-  std::array<int, kMaxEntries> index{};      // into the joint state
-  std::array<Scalar, kMaxEntries> grad{};    // d r / d x at those entries
+  int count = 0;                           // non-zero gradient entries
+  std::array<int, kMaxEntries> index{};    // into the joint state
+  std::array<Scalar, kMaxEntries> grad{};  // d r / d x at those entries
 
   void add(int i, Scalar g) {
     index[count] = i;

@@ -99,10 +99,9 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
 //   lambda_i,k = l_i + (A - sum_{j != i} B_j P_j)' lambda_i,k+1.
 // Returns sum_i |grad_i,k|^2 and steps `lambda` from k+1 to k.
 template <typename P>
-typename P::Scalar feedback_gradient_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
-                                          const Gain<P>& gain,
-                                          std::array<Eigen::Matrix<typename P::Scalar, P::n, 1>,
-                                                     P::N>& lambda) {
+typename P::Scalar feedback_gradient_step(
+    const LinearModel<P>& lin, const QuadraticModel<P>& quad, const Gain<P>& gain,
+    std::array<Eigen::Matrix<typename P::Scalar, P::n, 1>, P::N>& lambda) {
   using Scalar = typename P::Scalar;
   constexpr int n = P::n, m = P::m, N = P::N;
   Scalar sq = Scalar(0);

@@ -28,10 +28,13 @@ MergeSpec<Scalar, K> merge(int adversarial_steps) {
   g.dt_s = S(0.1);
   g.names = {"ego", "right_rear", "right_front", "right_lead", "left_rear", "left_front"};
   const S ramp_heading = std::atan2(S(1.75) - S(7), S(-15) - S(-50));  // from +y, rad
-  struct Car { S x, y, theta; int lane; };
+  struct Car {
+    S x, y, theta;
+    int lane;
+  };
   const Car cars[6] = {{S(7), S(-50), ramp_heading, 0},  // ego on the ramp
-                       {S(1.75), S(-62), S(0), 1}, {S(1.75), S(-38), S(0), 1},
-                       {S(1.75), S(-16), S(0), 1}, {S(-1.75), S(-56), S(0), 2},
+                       {S(1.75), S(-62), S(0), 1},      {S(1.75), S(-38), S(0), 1},
+                       {S(1.75), S(-16), S(0), 1},      {S(-1.75), S(-56), S(0), 2},
                        {S(-1.75), S(-34), S(0), 2}};
   for (int i = 0; i < 6; ++i) {
     g.x0.template segment<6>(6 * i) << cars[i].x, cars[i].y, cars[i].theta, S(5), S(0), S(0);

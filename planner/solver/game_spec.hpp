@@ -43,7 +43,8 @@ struct ConstraintRow {
   RowKind kind = RowKind::speed_max;
   std::int8_t owner = 0;
   std::int8_t other = -1;  // proximity: the player kept away from
-  Scalar bound = Scalar(0);  // d_prox m, v_min/v_max m/s, phi_max rad (lane: the lane's half width)
+  // d_prox m, v_min/v_max m/s, phi_max rad; lane: d_lane m from the centre line
+  Scalar bound = Scalar(0);
 };
 
 // Steps [begin, end) of a player's adversarial phase.
@@ -101,6 +102,7 @@ template <typename Scalar>
 int steps_before(Scalar t_s, Scalar dt_s) {
   if (!(t_s >= Scalar(0))) return -1;
   const Scalar q = t_s / dt_s;
+  if (!(q < Scalar(1e8))) return 100000000;  // beyond any horizon: a bad window, not UB
   int k = int(q);
   // k dt < T, with a relative tolerance so that 2.5 / 0.1 counts 25 steps.
   if (Scalar(k) < q - Scalar(1e-9) * (Scalar(1) + q)) ++k;

@@ -33,13 +33,14 @@ class IlqSolver {
 
   // Cold start: zero controls (everyone coasts) and zero multipliers.
   template <typename Deadline = NoDeadline>
-  static const Stats& solve(const Spec& spec, WS& ws, const Options& opt, Deadline&& deadline = {}) {
+  static const Stats& solve(const Spec& spec, WS& ws, const Options& opt,
+                            Deadline&& deadline = {}) {
     for (int k = 0; k < K; ++k) {
       ws.solution.u[k].setZero();
       ws.gain[k].setZero();
     }
     for (auto& row : ws.lambda) row.fill(Scalar(0));
-    ws.mu.fill(opt.mu_initial);
+    reset_penalties(spec, ws, opt);
     return run(spec, ws, opt, deadline, false);
   }
 
@@ -51,6 +52,16 @@ class IlqSolver {
                               Deadline&& deadline = {}) {
     if (!ws.has_solution) return solve(spec, ws, opt, deadline);
     return run(spec, ws, opt, deadline, true);
+  }
+
+ public:
+  // Rows on one player's own state (lane, speed, steering) start stiff: they
+  // are convex in that state and keep every player's motion physical while
+  // the coupling rows (proximity) are still soft.
+  static void reset_penalties(const Spec& spec, WS& ws, const Options& opt) {
+    for (int r = 0; r < Spec::kMaxRows; ++r)
+      ws.mu[r] = r < spec.num_rows && spec.rows[r].kind != RowKind::proximity ? opt.mu_initial_own
+                                                                              : opt.mu_initial;
   }
 
  private:
@@ -68,61 +79,38 @@ class IlqSolver {
   }
 
   struct Sweep {
-    Scalar merit_old;  // merit of traj under the gains it was rolled out with
-    Scalar merit_new;  // merit of traj under the new LQ gains
+    Scalar merit;  // squared feedback first-order residual under the new gains
     bool finite;
   };
 
-  // One backward sweep over traj: linearise and quadraticise every step, solve
-  // the LQ feedback Nash step into (gain_out, alpha_out), and measure the
-  // merit (squared feedback first-order residual, math.md §6.5) under both
-  // gain_in (when given) and the new gains. One sweep per line-search trial
-  // serves as both the trial's test and, if accepted, the next iteration's
-  // backward pass.
-  static Sweep sweep(const Spec& spec, WS& ws, const Trajectory<P>& traj,
-                     const std::array<Gain<P>, K>* gain_in, std::array<Gain<P>, K>& gain_out,
-                     std::array<typename P::Control, K>& alpha_out) {
+  // One backward sweep over ws.solution: linearise and quadraticise every
+  // step, solve the LQ feedback Nash step into (ws.gain, ws.alpha), and
+  // measure the merit (math.md §6.5) under the new gains.
+  static Sweep sweep_solution(const Spec& spec, WS& ws) {
+    const Trajectory<P>& traj = ws.solution;
     quadraticise(spec, K, traj.x[K], static_cast<const typename P::Control*>(nullptr),
                  &ws.lambda[K], &ws.mu, Order::hessian, ws.quad);
     for (int i = 0; i < N; ++i) {
       ws.value.Z[i] = ws.quad.Q[i];
       ws.value.zeta[i] = ws.quad.l[i];
-      ws.sensitivity_old[i] = ws.quad.l[i];
-      ws.sensitivity_new[i] = ws.quad.l[i];
+      ws.sensitivity[i] = ws.quad.l[i];
     }
-    Sweep out{Scalar(0), Scalar(0), true};
+    Sweep out{Scalar(0), true};
     typename P::State x_next;
     for (int k = K - 1; k >= 0; --k) {
       joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
-      quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian,
-                   ws.quad);
+      quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad);
       ws.quad.R.array() += ws.damping;
-      if (gain_in)
-        out.merit_old += feedback_gradient_step(ws.lin, ws.quad, (*gain_in)[k], ws.sensitivity_old);
-      const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, gain_out[k], alpha_out[k]);
+      const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k]);
       if (lq.regularised) ++ws.stats.regularised_steps;
-      if (!gain_out[k].allFinite() || !alpha_out[k].allFinite()) {
+      if (!ws.gain[k].allFinite() || !ws.alpha[k].allFinite()) {
         out.finite = false;
         return out;
       }
-      out.merit_new += feedback_gradient_step(ws.lin, ws.quad, gain_out[k], ws.sensitivity_new);
+      out.merit += feedback_gradient_step(ws.lin, ws.quad, ws.gain[k], ws.sensitivity);
     }
-    out.finite = std::isfinite(out.merit_new) && (!gain_in || std::isfinite(out.merit_old));
+    out.finite = std::isfinite(out.merit);
     return out;
-  }
-
-  // The LQ step and merit at ws.solution under the current multipliers.
-  static Sweep sweep_solution(const Spec& spec, WS& ws) {
-    return sweep(spec, ws, ws.solution, static_cast<const std::array<Gain<P>, K>*>(nullptr),
-                 ws.gain, ws.alpha);
-  }
-
-  static void accept_candidate(WS& ws) {
-    swap_trajectories(ws.solution, ws.candidate);
-    for (int k = 0; k < K; ++k) {
-      ws.gain[k].swap(ws.candidate_gain[k]);
-      ws.alpha[k].swap(ws.candidate_alpha[k]);
-    }
   }
 
   // Step by step, so no whole-trajectory temporary lands on the stack.
@@ -137,26 +125,30 @@ class IlqSolver {
     return d;
   }
 
-  static void keep_if_best(const Spec& spec, WS& ws, Scalar violation) {
-    (void)spec;
-    if (violation < ws.best_violation) {
+  static void keep_if_best(WS& ws, Scalar violation) {
+    if (violation < ws.best_violation && strategy_is_finite(ws.solution, ws.gain)) {
       ws.best_violation = violation;
       ws.best = ws.solution;
       ws.best_gain = ws.gain;
     }
   }
 
-  enum class Inner { converged, budget, deadline, diverged };
+  // stalled: no step inside the trust region even with damping; the iterate
+  // is finite but this linearisation cannot improve it.
+  enum class Inner { converged, stalled, budget, deadline, diverged };
 
   // ILQ iterations at fixed multipliers until the trajectory stops moving.
   // On entry ws.gain/ws.alpha hold the LQ step at ws.solution.
   //
-  // Step control: a few halvings of the feed-forward first; if the merit
-  // still does not fall, the LQ direction itself is poor (far from the
-  // equilibrium, strongly coupled players), so the control Hessians are
-  // damped (Levenberg-Marquardt on R_ii), which shortens and turns the step,
-  // and the LQ step is recomputed at the same point. Success at a full step
-  // relaxes the damping again.
+  // Step control is a trust region on the operating point (as iLQGames.jl):
+  // the feed-forward is scaled by eta and halved until the rollout stays
+  // finite and moves no coordinate by more than trust_radius. A game has no
+  // single cost to decrease, and the first-order residual is dominated by
+  // whichever player has the stiffest cost, so the merit is recorded but does
+  // not gate steps. When halving does not help, the feedback gains themselves
+  // destabilise the rollout (stiff penalties make them large), so R_ii is
+  // damped (Levenberg-Marquardt), which shrinks the gains, and the LQ step is
+  // recomputed at the same point. Full steps relax the damping again.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
                            Scalar& merit0, Scalar tol_x) {
@@ -169,7 +161,8 @@ class IlqSolver {
       st.push_merit(merit0);
       if (merit0 <= opt.tol_merit) return Inner::converged;
 
-      bool accepted = false, finite_any = false;
+      bool accepted = false;
+      Scalar eta = Scalar(1), change = Scalar(0);
       for (int attempt = 0; attempt <= opt.max_damping_increases && !accepted; ++attempt) {
         if (attempt > 0) {
           if (deadline.expired()) return Inner::deadline;
@@ -177,36 +170,28 @@ class IlqSolver {
           ++st.damping_increases;
           const Sweep again = sweep_solution(spec, ws);
           if (!again.finite) return Inner::diverged;
-          merit0 = again.merit_new;
+          merit0 = again.merit;
         }
-        Scalar eta = Scalar(1);
+        eta = Scalar(1);
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
           if (h > 0) ++st.backtracks;
           if (deadline.expired()) return Inner::deadline;
           if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, ws.candidate)) continue;
-          const Sweep trial =
-              sweep(spec, ws, ws.candidate, &ws.gain, ws.candidate_gain, ws.candidate_alpha);
-          if (!trial.finite) continue;
-          finite_any = true;
-          if (trial.merit_old < merit0) {
+          change = max_change(ws.candidate, ws.solution);
+          if (change <= opt.trust_radius) {
             accepted = true;
-            const Scalar change = max_change(ws.candidate, ws.solution);
-            accept_candidate(ws);
-            merit0 = trial.merit_new;
-            if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
-            if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
-            if (change < tol_x && eta == Scalar(1)) return Inner::converged;
             break;
           }
         }
       }
-      if (!finite_any) return Inner::diverged;
-      if (!accepted) {
-        // No decrease at any step or damping: the iterate is as good as this
-        // linearisation can make it. Stop rather than wander.
-        ++st.line_search_failures;
-        return Inner::converged;
-      }
+      if (!accepted) return Inner::stalled;
+      if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
+      if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
+      swap_trajectories(ws.solution, ws.candidate);
+      const Sweep next = sweep_solution(spec, ws);
+      if (!next.finite) return Inner::diverged;
+      merit0 = next.merit;
+      if (change < tol_x) return Inner::converged;
     }
     return Inner::budget;
   }
@@ -234,16 +219,16 @@ class IlqSolver {
     ws.solution = ws.candidate;
     for (auto& v : ws.row_violation) v = std::numeric_limits<Scalar>::infinity();
     ws.best_violation = std::numeric_limits<Scalar>::infinity();
-    if (!warm) ws.mu.fill(opt.mu_initial);
+    if (!warm) reset_penalties(spec, ws, opt);
     ws.damping = Scalar(0);
 
-    const bool starts_violated = first_state_violates(spec, opt);
     SolveStatus status = SolveStatus::max_iterations;
     std::array<Scalar, Spec::kMaxRows> row_now{};
     // Inexact augmented Lagrangian: while constraints are still far from met,
     // the inner loop stops at a looser trajectory tolerance; only the last
     // solve before success is held to tol_x.
     Scalar tol_inner = opt.tol_x_loose;
+    bool stalled_before = false;
     for (int outer = 0;; ++outer) {
       // The LQ step at the solution under this outer iteration's multipliers.
       const Sweep start = sweep_solution(spec, ws);
@@ -251,15 +236,32 @@ class IlqSolver {
         status = SolveStatus::diverged;
         break;
       }
-      Scalar merit0 = start.merit_new;
+      Scalar merit0 = start.merit;
       const Inner inner = inner_solve(spec, ws, opt, deadline, merit0, tol_inner);
-      const auto v = max_violation(spec, ws.solution, 0, &row_now);
-      keep_if_best(spec, ws, v.max);
-      if (inner == Inner::deadline) { status = SolveStatus::deadline; break; }
-      if (inner == Inner::diverged) { status = SolveStatus::diverged; break; }
+      const auto v = max_violation(spec, ws.solution, 1, &row_now);
+      keep_if_best(ws, v.max);
+      if (inner == Inner::deadline) {
+        status = SolveStatus::deadline;
+        break;
+      }
+      if (inner == Inner::diverged) {
+        status = SolveStatus::diverged;
+        break;
+      }
       if (inner == Inner::budget && st.iterations >= opt.max_iterations) {
         status = SolveStatus::max_iterations;
         break;
+      }
+      if (inner == Inner::stalled) {
+        // Twice in a row at the same point: the multipliers are not moving it.
+        if (stalled_before) {
+          status =
+              v.max > opt.tol_constraint ? SolveStatus::infeasible : SolveStatus::max_iterations;
+          break;
+        }
+        stalled_before = true;
+      } else {
+        stalled_before = false;
       }
       if (inner == Inner::converged && v.max <= opt.tol_constraint) {
         if (tol_inner <= opt.tol_x) {
@@ -270,12 +272,11 @@ class IlqSolver {
         continue;
       }
       tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));
-      if (starts_violated) { status = SolveStatus::infeasible; break; }
       // At the cap, a row still violated cannot be pushed further.
       bool capped = false;
       for (int r = 0; r < spec.num_rows; ++r)
         if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;
-      if ((capped && inner == Inner::converged) || outer + 1 >= opt.max_outer_iterations) {
+      if ((capped && inner != Inner::budget) || outer + 1 >= opt.max_outer_iterations) {
         status = SolveStatus::infeasible;
         break;
       }
@@ -292,31 +293,54 @@ class IlqSolver {
     return false;
   }
 
+  static bool strategy_is_finite(const Trajectory<P>& traj, const std::array<Gain<P>, K>& gain) {
+    for (int k = 0; k <= K; ++k)
+      if (!traj.x[k].allFinite()) return false;
+    for (int k = 0; k < K; ++k)
+      if (!traj.u[k].allFinite() || !gain[k].allFinite()) return false;
+    return true;
+  }
+
+  // Violations count from step 1: x_0 is measured, not planned, so a plan
+  // that starts outside a bound and recovers by the next step is feasible
+  // (the note initial_state_violates still says it started outside).
   static void finish(const Spec& spec, WS& ws, const Options& opt, SolveStatus status) {
     Stats& st = ws.stats;
-    // Anything short of success returns the least-violating iterate seen.
-    if (status != SolveStatus::converged && ws.best_violation < std::numeric_limits<Scalar>::infinity()) {
-      const auto now = max_violation(spec, ws.solution, 0,
-                                     static_cast<std::array<Scalar, Spec::kMaxRows>*>(nullptr));
-      if (ws.best_violation < now.max) {
-        ws.solution = ws.best;
-        ws.gain = ws.best_gain;
-      }
+    using Rows = std::array<Scalar, Spec::kMaxRows>;
+    const bool have_best = ws.best_violation < std::numeric_limits<Scalar>::infinity() &&
+                           strategy_is_finite(ws.best, ws.best_gain);
+    // Anything short of success returns the least-violating iterate seen, and
+    // a non-finite strategy is never handed out.
+    const bool finite = strategy_is_finite(ws.solution, ws.gain);
+    if (have_best &&
+        (!finite || (status != SolveStatus::converged &&
+                     ws.best_violation <
+                         max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max))) {
+      ws.solution = ws.best;
+      ws.gain = ws.best_gain;
+    } else if (!finite) {
+      st.status = SolveStatus::diverged;
+      ws.has_solution = false;
+      return;
     }
-    const auto v = max_violation(spec, ws.solution, 0,
-                                 static_cast<std::array<Scalar, Spec::kMaxRows>*>(nullptr));
+    const auto v = max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr));
     st.max_violation = v.max;
     st.worst_row = v.row;
     st.worst_step = v.step;
     if (status == SolveStatus::converged && v.max > opt.tol_constraint)
       status = SolveStatus::infeasible;
-    if (first_state_violates(spec, opt)) st.input_error = InputError::initial_state_violates;
+    // A game that starts outside a constraint and whose plan has not come
+    // back inside it has no feasible plan from this x_0 that we found.
+    if (first_state_violates(spec, opt)) {
+      st.input_error = InputError::initial_state_violates;
+      if (status == SolveStatus::max_iterations && v.max > opt.tol_constraint)
+        status = SolveStatus::infeasible;
+    }
     st.status = status;
     st.cost = game_costs(spec, ws.solution, ws.quad);
     ws.has_solution = true;
   }
 
- public:
   // J_i = sum_{k<K} g_i(k, x_k, u_k) + g_i(K, x_K), game terms only (math.md §1).
   // q is scratch (the workspace's quad): too large for an MCU stack.
   static std::array<Scalar, N> game_costs(const Spec& spec, const Trajectory<P>& traj,
@@ -325,8 +349,8 @@ class IlqSolver {
     using Row = std::array<Scalar, Spec::kMaxRows>;
     for (int k = 0; k <= K; ++k) {
       quadraticise(spec, k, traj.x[k], k < K ? &traj.u[k] : nullptr,
-                   static_cast<const Row*>(nullptr), static_cast<const Row*>(nullptr),
-                   Order::value, q);
+                   static_cast<const Row*>(nullptr), static_cast<const Row*>(nullptr), Order::value,
+                   q);
       for (int i = 0; i < N; ++i) J[i] += q.value[i];
     }
     return J;

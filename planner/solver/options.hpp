@@ -5,20 +5,22 @@ namespace vigil::planner {
 
 template <typename Scalar>
 struct SolverOptions {
-  int max_iterations = 200;        // ILQ iterations over all outer iterations
-  int max_inner_iterations = 40;   // per augmented-Lagrangian outer iteration
-  int max_outer_iterations = 12;
-  int max_halvings = 3;            // feed-forward halvings per LQ step before damping it
-  int max_damping_increases = 6;   // Levenberg-Marquardt increases per iteration
-  Scalar damping_min = Scalar(1);  // first damping added to R_ii (cost units per (control unit)^2)
+  int max_iterations = 400;       // ILQ iterations over all outer iterations
+  int max_inner_iterations = 40;  // per augmented-Lagrangian outer iteration
+  int max_outer_iterations = 20;
+  int max_halvings = 12;           // feed-forward halvings before the LQ step is damped
+  int max_damping_increases = 3;   // Levenberg-Marquardt increases before the step stalls
+  Scalar damping_min = Scalar(1);  // first damping added to R_ii
   Scalar damping_growth = Scalar(10);
-  Scalar tol_x = Scalar(1e-3);     // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
-  Scalar tol_x_loose = Scalar(5e-2);  // inner tolerance while constraints are far from met
-  Scalar tol_merit = Scalar(1e-10);  // or: squared first-order residual below this
+  Scalar trust_radius = Scalar(5);  // max change of any state coordinate per step (m, rad, m/s)
+  Scalar tol_x = Scalar(1e-3);  // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
+  Scalar tol_x_loose = Scalar(5e-2);     // inner tolerance while constraints are far from met
+  Scalar tol_merit = Scalar(1e-10);      // or: squared first-order residual below this
   Scalar tol_constraint = Scalar(1e-3);  // success: max c <= this (m, m/s, rad)
-  Scalar mu_initial = Scalar(10);
+  Scalar mu_initial = Scalar(10);        // rows that couple two players (proximity)
+  Scalar mu_initial_own = Scalar(10);    // rows on one player's own state
   Scalar mu_growth = Scalar(10);
-  Scalar mu_max = Scalar(1e6);     // the cap; a violation left at the cap is "infeasible"
+  Scalar mu_max = Scalar(1e6);  // the cap; a violation left at the cap is "infeasible"
   // A row's mu grows only when its violation did not shrink by this factor.
   Scalar violation_shrink = Scalar(0.25);
   Scalar divergence_bound = Scalar(1e6);  // |x| beyond this counts as diverged

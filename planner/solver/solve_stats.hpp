@@ -12,17 +12,16 @@ struct SolveStats {
   static constexpr int kMaxMerit = MaxMerit;
   SolveStatus status = SolveStatus::invalid_input;
   InputError input_error = InputError::none;
-  int iterations = 0;        // ILQ iterations, summed over outer iterations
-  int outer_iterations = 0;  // augmented-Lagrangian multiplier updates
-  int backtracks = 0;        // line-search halvings
-  int line_search_failures = 0;  // steps taken after max_halvings without merit decrease
-  int damping_increases = 0;     // Levenberg-Marquardt increases of the control Hessians
-  int regularised_steps = 0;     // LQ steps whose S needed a diagonal shift
+  int iterations = 0;         // ILQ iterations, summed over outer iterations
+  int outer_iterations = 0;   // augmented-Lagrangian multiplier updates
+  int backtracks = 0;         // feed-forward halvings to stay inside the trust region
+  int damping_increases = 0;  // Levenberg-Marquardt increases of the control Hessians
+  int regularised_steps = 0;  // LQ steps whose S needed a diagonal shift
   bool warm_started = false;
-  Scalar max_violation = Scalar(0);  // max over rows and steps 0..K of c (<= 0 feasible)
+  Scalar max_violation = Scalar(0);  // max over rows and steps 1..K of c (<= 0 feasible)
   int worst_row = -1;
   int worst_step = -1;
-  Scalar merit = Scalar(0);  // squared feedback first-order residual at the returned iterate
+  Scalar merit = Scalar(0);      // squared feedback first-order residual at the returned iterate
   std::array<Scalar, N> cost{};  // J_i, game cost only
   std::array<Scalar, MaxMerit> merit_history{};
   int merit_count = 0;

@@ -64,11 +64,12 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
     // 1/2 u_i' R_ii u_i with R diagonal: gradient R u, Hessian R.
     q.r = spec.input_weight.cwiseProduct(*u);
     q.R = spec.input_weight;
-    for (int i = 0; i < P::N; ++i) {
-      const auto ui = u->segment(P::control_offset[i], P::control_dim[i]);
-      const auto wi = spec.input_weight.segment(P::control_offset[i], P::control_dim[i]);
+    static_for<P::N>([&](auto I) {
+      constexpr int i = I, ci = P::control_offset[i], mi = P::control_dim[i];
+      const auto ui = u->template segment<mi>(ci);
+      const auto wi = spec.input_weight.template segment<mi>(ci);
       q.value[i] += Scalar(0.5) * ui.cwiseProduct(wi).dot(ui);
-    }
+    });
     if (hess) q.R.array() += spec.control_regularisation;
   }
   if (hess && spec.state_regularisation != Scalar(0))

@@ -28,25 +28,19 @@ struct Workspace {
   std::array<Gain<P>, K> gain;
   std::array<typename P::Control, K> alpha;  // feed-forward of the last LQ step
 
-  // Line-search trial, and the LQ step computed at it in the same backward
-  // sweep that measures its merit (kept only if the trial is accepted).
-  Trajectory<P> candidate;
-  std::array<Gain<P>, K> candidate_gain;
-  std::array<typename P::Control, K> candidate_alpha;
+  Trajectory<P> candidate;  // line-search trial
   Trajectory<P> best;       // least-violating iterate seen
   std::array<Gain<P>, K> best_gain;
   Scalar best_violation = Scalar(0);
 
   std::array<std::array<Scalar, kRows>, K + 1> lambda;  // multipliers, one per row and step
-  std::array<Scalar, kRows> mu;                       // penalty, one per row
-  std::array<Scalar, kRows> row_violation;            // max over steps, last outer iteration
+  std::array<Scalar, kRows> mu;                         // penalty, one per row
+  std::array<Scalar, kRows> row_violation;              // max over steps, last outer iteration
 
   // Backward-pass scratch: value functions and first-order sensitivities.
   ValueFunctions<P> value;
-  // lambda_i = dJ_i/dx under the gains the merit is measured with: the
-  // previous step's gains and the new ones.
-  std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity_old;
-  std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity_new;
+  // lambda_i = dJ_i/dx under everyone's feedback, for the merit.
+  std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity;
   QuadraticModel<P> quad;
   LinearModel<P> lin;
 

@@ -8,6 +8,7 @@
 
 #include "planner/core/status.hpp"
 #include "planner/solver/game_spec.hpp"
+#include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/options.hpp"
 #include "planner/solver/workspace.hpp"
 
@@ -51,8 +52,8 @@ nlohmann::json players_json(const Spec& spec, std::index_sequence<I...>) {
     p["control_dim"] = P::control_dim[i];
     const auto& w = spec.window[i];
     if (i == 0 || w.end <= w.begin)
-      p["adversarial_window"] = i == 0 ? nlohmann::json(nullptr)
-                                       : nlohmann::json::array({0.0, 0.0});
+      p["adversarial_window"] =
+          i == 0 ? nlohmann::json(nullptr) : nlohmann::json::array({0.0, 0.0});
     else
       p["adversarial_window"] = {double(w.begin) * double(spec.dt_s),
                                  double(w.end) * double(spec.dt_s)};
@@ -124,7 +125,8 @@ nlohmann::json solution_json(const char* scenario, double t_adv_s, const Spec& s
 // Loads x, u and P of a solution file into ws as the strategy to warm-start
 // from. Returns an empty string or what is wrong with the file.
 template <typename Spec, typename WS>
-std::string load_warm_start(const nlohmann::json& j, const char* scenario, WS& ws) {
+std::string load_warm_start(const nlohmann::json& j, const char* scenario, const Spec& spec,
+                            WS& ws) {
   using P = typename Spec::P;
   constexpr int K = P::K, n = P::n, m = P::m;
   if (!j.is_object() || j.value("format", "") != "vigil.solution/1")
@@ -158,14 +160,12 @@ std::string load_warm_start(const nlohmann::json& j, const char* scenario, WS& w
   for (int k = 0; k < K; ++k) {
     if (!read_row(u[k], m, [&](int c, double v) { ws.solution.u[k](c) = Scalar(v); }))
       return "u[" + std::to_string(k) + "] must hold " + std::to_string(m) + " finite numbers";
-    if (!read_row(g[k], m * n,
-                  [&](int c, double v) { ws.gain[k](c / n, c % n) = Scalar(v); }))
-      return "P[" + std::to_string(k) + "] must hold " + std::to_string(m * n) +
-             " finite numbers";
+    if (!read_row(g[k], m * n, [&](int c, double v) { ws.gain[k](c / n, c % n) = Scalar(v); }))
+      return "P[" + std::to_string(k) + "] must hold " + std::to_string(m * n) + " finite numbers";
   }
   // Multipliers are not in the file: start them afresh.
   for (auto& row : ws.lambda) row.fill(Scalar(0));
-  ws.mu.fill(planner::SolverOptions<Scalar>{}.mu_initial);
+  planner::IlqSolver<Spec>::reset_penalties(spec, ws, planner::SolverOptions<Scalar>{});
   ws.has_solution = true;
   return {};
 }

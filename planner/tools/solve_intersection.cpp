@@ -7,7 +7,8 @@ namespace vigil::tools {
 
 int solve_intersection(const SolveArgs& args) {
   using namespace planner::scenario;
-  if (args.steps == 100) return solve_and_write<IntersectionSpec<double, 100>>(args, &intersection<double, 100>);
+  if (args.steps == 100)
+    return solve_and_write<IntersectionSpec<double, 100>>(args, &intersection<double, 100>);
   return solve_and_write<IntersectionSpec<double, 150>>(args, &intersection<double, 150>);
 }
 

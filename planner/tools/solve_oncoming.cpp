@@ -7,7 +7,8 @@ namespace vigil::tools {
 
 int solve_oncoming(const SolveArgs& args) {
   using namespace planner::scenario;
-  if (args.steps == 100) return solve_and_write<OncomingSpec<double, 100>>(args, &oncoming<double, 100>);
+  if (args.steps == 100)
+    return solve_and_write<OncomingSpec<double, 100>>(args, &oncoming<double, 100>);
   return solve_and_write<OncomingSpec<double, 150>>(args, &oncoming<double, 150>);
 }
 

@@ -39,7 +39,7 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps)) 
       std::fprintf(stderr, "vigil-solve: %s is not valid JSON\n", args.warm_start.c_str());
       return 2;
     }
-    const std::string why = load_warm_start<Spec>(j, args.scenario.c_str(), ws);
+    const std::string why = load_warm_start<Spec>(j, args.scenario.c_str(), spec, ws);
     if (!why.empty()) {
       std::fprintf(stderr, "vigil-solve: warm-start file %s: %s\n", args.warm_start.c_str(),
                    why.c_str());
@@ -48,17 +48,16 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps)) 
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& st = args.warm_start.empty() ? Solver::solve(spec, ws, opt)
-                                           : Solver::resolve(spec, ws, opt);
+  const auto& st =
+      args.warm_start.empty() ? Solver::solve(spec, ws, opt) : Solver::resolve(spec, ws, opt);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   if (st.status == planner::SolveStatus::invalid_input) {
-    std::fprintf(stderr, "vigil-solve: the game was rejected: %s%s\n",
-                 planner::to_string(st.input_error),
-                 st.input_error == planner::InputError::bad_window
-                     ? " (--t-adv must lie in [0, steps * dt])"
-                     : "");
+    std::fprintf(
+        stderr, "vigil-solve: the game was rejected: %s%s\n", planner::to_string(st.input_error),
+        st.input_error == planner::InputError::bad_window ? " (--t-adv must lie in [0, steps * dt])"
+                                                          : "");
     return 2;
   }
   const nlohmann::json j = solution_json(args.scenario.c_str(), args.t_adv_s, spec, ws, st, ms);
@@ -73,9 +72,11 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps)) 
     std::fprintf(stderr, "vigil-solve: writing %s failed\n", args.out.c_str());
     return 2;
   }
-  std::printf("%s t_adv=%.2f s K=%d: %s, %d iterations (%d outer, %d backtracks), max violation %.3g, %.1f ms\n",
-              args.scenario.c_str(), args.t_adv_s, Spec::P::K, j["status"].get<std::string>().c_str(),
-              st.iterations, st.outer_iterations, st.backtracks, double(st.max_violation), ms);
+  std::printf(
+      "%s t_adv=%.2f s K=%d: %s, %d iterations (%d outer, %d backtracks), max violation %.3g, %.1f "
+      "ms\n",
+      args.scenario.c_str(), args.t_adv_s, Spec::P::K, j["status"].get<std::string>().c_str(),
+      st.iterations, st.outer_iterations, st.backtracks, double(st.max_violation), ms);
   return 0;
 }
 

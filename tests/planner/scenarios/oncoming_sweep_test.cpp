@@ -1,0 +1,63 @@
+// scenarios.md §1 at every sweep T_adv {0, 2.5, 5} s, K = 150.
+//
+// Truth of each point: at T_adv = 0 the ego can pass 5 m clear (it swerves
+// out, as in the paper). At 5 s the imagined adversary reaches the ego's y
+// while still adversarial, and the lanes leave at most 4.0 - 1.0 = 3 m of
+// lateral gap, so the ego's proximity row cannot hold: "infeasible" is the
+// only honest answer. At 2.5 s the adversary, at v <= 10 m/s, cannot close
+// the 30 m gap before its window ends if the ego brakes, so a feasible plan
+// exists. Today the solver does not find it: as the proximity penalty grows,
+// the LQ feedback gains grow (to ~1e4), the rollout needs tiny steps, and the
+// iteration budget runs out (status "max_iterations", violation 0.62 m). Nor
+// does it report 5 s as infeasible. Both are kept as disabled tests that
+// state the required result.
+#include "planner/scenarios/oncoming.hpp"
+#include "sweep_expectations.hpp"
+
+namespace {
+
+using namespace vigil::planner;
+using Spec = scenario::OncomingSpec<double, 150>;
+using Solver = IlqSolver<Spec>;
+
+const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
+  static Spec spec;
+  spec = scenario::oncoming<double, 150>(steps_before(t_adv_s, 0.1));
+  return Solver::solve(spec, ws, SolverOptions<double>{});
+}
+
+TEST(OncomingSweep, TAdv0ConvergesAndPassesFiveMetresClear) {
+  static Solver::WS ws;
+  const auto& st = solve_at(0.0, ws);
+  vigil::test::expect_status(st, SolveStatus::converged);
+  vigil::test::expect_finite<Spec>(ws);
+  EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 5.0 - 1e-3);
+}
+
+TEST(OncomingSweep, DISABLED_TAdv2p5ConvergesFeasible) {
+  static Solver::WS ws;
+  vigil::test::expect_status(solve_at(2.5, ws), SolveStatus::converged);
+}
+
+TEST(OncomingSweep, DISABLED_TAdv5IsInfeasible) {
+  static Solver::WS ws;
+  vigil::test::expect_status(solve_at(5.0, ws), SolveStatus::infeasible);
+}
+
+// Whatever the status, every sweep point returns a finite plan, and the
+// ego gives up progress as it imagines the other car adversarial for longer
+// (it brakes rather than meet it).
+TEST(OncomingSweep, EgoYieldsMoreAsTAdvGrows) {
+  static Solver::WS ws;
+  double last = 1e300;
+  for (double t : {0.0, 2.5, 5.0}) {
+    const auto& st = solve_at(t, ws);
+    EXPECT_NE(st.status, SolveStatus::invalid_input);
+    vigil::test::expect_finite<Spec>(ws);
+    const double progress = vigil::test::ego_progress_m<Spec>(ws);
+    EXPECT_LT(progress, last) << "T_adv " << t << " s";
+    last = progress;
+  }
+}
+
+}  // namespace

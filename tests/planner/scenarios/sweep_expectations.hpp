@@ -1,0 +1,59 @@
+#pragma once
+// The T_adv sweeps of scenarios.md with what each solve must return, and a
+// measure of how defensively the ego plans.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/solver/ilq_solver.hpp"
+
+namespace vigil::test {
+
+using planner::SolveStatus;
+
+// Ego progress along its lane over the horizon (m): a defensive ego that
+// yields gives it up, one that hurries past gains it.
+template <typename Spec, typename WS>
+double ego_progress_m(const WS& ws) {
+  constexpr int K = Spec::P::K;
+  return ws.solution.x[K](1) - ws.solution.x[0](1);
+}
+
+template <typename Spec, typename WS>
+double min_separation_m(const WS& ws) {
+  using P = typename Spec::P;
+  double d = 1e300;
+  for (int k = 0; k <= P::K; ++k)
+    for (int j = 1; j < P::N; ++j) {
+      const int o = P::state_offset[j];
+      d = std::min(d, std::hypot(ws.solution.x[k](0) - ws.solution.x[k](o),
+                                 ws.solution.x[k](1) - ws.solution.x[k](o + 1)));
+    }
+  return d;
+}
+
+template <typename Spec, typename WS>
+void expect_finite(const WS& ws) {
+  for (int k = 0; k <= Spec::P::K; ++k)
+    ASSERT_TRUE(ws.solution.x[k].allFinite()) << "x[" << k << "]";
+  for (int k = 0; k < Spec::P::K; ++k) {
+    ASSERT_TRUE(ws.solution.u[k].allFinite()) << "u[" << k << "]";
+    ASSERT_TRUE(ws.gain[k].allFinite()) << "P[" << k << "]";
+  }
+}
+
+// A solve that claims success must have met the constraints.
+template <typename Stats>
+void expect_status(const Stats& st, SolveStatus want) {
+  EXPECT_EQ(planner::to_string(st.status), std::string(planner::to_string(want)))
+      << "iterations " << st.iterations << ", outer " << st.outer_iterations << ", max violation "
+      << st.max_violation << " (row " << st.worst_row << ", step " << st.worst_step << ")";
+  if (st.status == SolveStatus::converged) {
+    EXPECT_LE(st.max_violation, 1e-3);
+  }
+  if (st.status == SolveStatus::infeasible) {
+    EXPECT_GT(st.max_violation, 1e-3);
+  }
+}
+
+}  // namespace vigil::test

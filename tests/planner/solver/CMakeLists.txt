@@ -1,0 +1,19 @@
+# Solver tests: whole games (label "solver"). Each TU that instantiates a
+# K = 150 solver takes tens of seconds to compile, so each file holds few
+# scenarios (oncoming, the smallest, unless a test needs another).
+
+# No heap inside a solve: counting operator new / malloc hooks, and Eigen's
+# run-time switch (the TU swaps the planner's EIGEN_NO_MALLOC for it).
+vigil_test(vigil-test-no-heap solver no_heap_test.cpp)
+target_compile_definitions(vigil-test-no-heap PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+
+# Bad input, divergence and deadlines: clear status, nothing non-finite out.
+vigil_test(vigil-test-bad-input solver bad_input_test.cpp)
+
+if(VIGIL_LONG_TESTS)
+  # Same input, bit-identical output (cold, warm, reused workspace).
+  vigil_test(vigil-test-determinism solver determinism_test.cpp)
+
+  # 200 receding-horizon re-solves with warm starts (math.md §7).
+  vigil_test(vigil-test-receding-horizon solver receding_horizon_test.cpp)
+endif()

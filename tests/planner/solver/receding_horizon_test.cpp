@@ -1,0 +1,210 @@
+// Receding horizon (math.md §7): 200 consecutive re-solves, each from the
+// state the previous plan reaches after one step, warm-started from that plan
+// shifted by one step. They never fail and need far fewer iterations than a
+// cold start; absolute adversarial windows slide toward step 0 (§8: the
+// reference code crashed on the first warm start by mixing the two).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <ostream>
+
+#include "planner/scenarios/oncoming.hpp"
+#include "planner/solver/ilq_solver.hpp"
+#include "planner/solver/warm_start.hpp"
+#include "solver_checks.hpp"
+
+namespace vigil::planner {
+namespace {
+
+// K = 150 as in the issue: 200 warm re-solves take ~1 s (T_adv = 0) and
+// 2-15 s (T_adv = 2.5 s, depending on the solver version) in Release, so the
+// whole file stays well under a minute without a smaller horizon.
+using Spec = scenario::OncomingSpec<double, 150>;
+using Solver = IlqSolver<Spec>;
+constexpr int kResolves = 200;
+
+bool finite(const Solver::WS& ws) {
+  const auto& st = ws.stats;
+  for (double c : st.cost)
+    if (!std::isfinite(c)) return false;
+  return test::solution_is_finite(ws) && test::stats_have_no_nan(st) &&
+         std::isfinite(st.max_violation) && std::isfinite(st.merit);
+}
+
+struct Record {
+  int cold_iterations = 0;
+  SolveStatus cold_status = SolveStatus::invalid_input;
+  long warm_iterations = 0;
+  int max_warm_iterations = 0;
+  int count[6] = {};         // warm solves per SolveStatus
+  int first_failure = -1;    // first re-solve that diverged, was rejected or went non-finite
+  int non_finite = 0;        // re-solves with a NaN/Inf anywhere in the result
+  int window_errors = 0;     // re-solves whose adversarial window is not where it should be
+  int first_converged = -1;  // first re-solve that converged
+  int dishonest = 0;         // "converged" with a constraint violated beyond tol
+  // From the first convergence on: worst violation, and re-solves that ended
+  // neither converged nor infeasible (budget spent).
+  double max_violation_after_first_converged = -1e300;
+  int unfinished_after_first_converged = 0;
+};
+
+Solver::WS& workspace() {
+  static Solver::WS ws;
+  return ws;
+}
+
+// Cold solve, then kResolves times: x0 <- the plan's x[1] (the state the ego
+// measures one step later if everyone follows the plan), shift by one, resolve.
+// Failures are counted rather than asserted one by one, so that a bad run
+// prints one line per kind of failure.
+Record receding(Spec& spec) {
+  auto& ws = workspace();
+  const SolverOptions<double> opt;
+  Record run;
+  const auto& cold = Solver::solve(spec, ws, opt);
+  run.cold_iterations = cold.iterations;
+  run.cold_status = cold.status;
+  const Window w0 = spec.window[1];
+  for (int r = 1; r <= kResolves; ++r) {
+    spec.x0 = ws.solution.x[1];
+    shift_solution(spec, ws, 1);
+    const bool absolute = spec.anchor == WindowAnchor::absolute;
+    const Window expect =
+        absolute ? Window{std::max(0, w0.begin - r), std::max(0, w0.end - r)} : w0;
+    if (spec.window[1].begin != expect.begin || spec.window[1].end != expect.end ||
+        spec.window[0].begin != spec.window[0].end)  // the ego's stays empty
+      ++run.window_errors;
+    const auto& st = Solver::resolve(spec, ws, opt);
+    const bool failed = !st.warm_started || st.status == SolveStatus::invalid_input ||
+                        st.status == SolveStatus::diverged || !ws.has_solution;
+    const bool nan = !finite(ws);
+    run.non_finite += nan;
+    if ((failed || nan) && run.first_failure < 0) run.first_failure = r;
+    run.warm_iterations += st.iterations;
+    run.max_warm_iterations = std::max(run.max_warm_iterations, st.iterations);
+    ++run.count[int(st.status)];
+    if (st.status == SolveStatus::converged && run.first_converged < 0) run.first_converged = r;
+    if (st.status == SolveStatus::converged && !(st.max_violation <= opt.tol_constraint))
+      ++run.dishonest;
+    if (run.first_converged >= 0) {
+      run.max_violation_after_first_converged =
+          std::max(run.max_violation_after_first_converged, st.max_violation);
+      if (st.status != SolveStatus::converged && st.status != SolveStatus::infeasible)
+        ++run.unfinished_after_first_converged;
+    }
+  }
+  return run;
+}
+
+// The properties every variant shares: nothing failed, nothing non-finite,
+// windows where they belong.
+void expect_no_failure(const Record& run) {
+  EXPECT_EQ(run.count[int(SolveStatus::diverged)], 0)
+      << "first failure at re-solve " << run.first_failure;
+  EXPECT_EQ(run.count[int(SolveStatus::invalid_input)], 0);
+  EXPECT_EQ(run.non_finite, 0) << "first failure at re-solve " << run.first_failure;
+  EXPECT_EQ(run.window_errors, 0);
+  EXPECT_EQ(run.first_failure, -1);
+}
+
+std::ostream& operator<<(std::ostream& os, const Record& run) {
+  os << "cold " << to_string(run.cold_status) << " in " << run.cold_iterations
+     << " iterations; warm total " << run.warm_iterations << " (max " << run.max_warm_iterations
+     << "); statuses:";
+  for (int s = 0; s < 6; ++s)
+    if (run.count[s]) os << ' ' << to_string(SolveStatus(s)) << '=' << run.count[s];
+  return os << "; first converged " << run.first_converged << ", worst violation since "
+            << run.max_violation_after_first_converged;
+}
+
+double mean_warm(const Record& run) { return double(run.warm_iterations) / kResolves; }
+
+// T_adv = 0: the benign game. Every re-solve converges. Measured (solver of
+// commit 0b1246c): cold 68 iterations; warm mean 2.07 (max 15, the first
+// one); later solver edits gave cold 54, warm 2.0. The bound, a tenth of
+// the cold count (6.8), leaves a factor ~3 of margin and is far stricter
+// than the issue's "far fewer" (a third would be 22.7).
+TEST(RecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
+  static Spec spec = scenario::oncoming<double, 150>(0);
+  const Record run = receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.count[int(SolveStatus::converged)], kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_LE(mean_warm(run), run.cold_iterations / 10.0);
+}
+
+// T_adv = 2.5 s with a relative window: the adversary is imagined hostile
+// for the next 2.5 s at every re-solve, so the game never relaxes. Whether it
+// is feasible at all is the solver's call (scenarios.md §1); what must hold
+// is that no re-solve fails (diverged, rejected, NaN), every "converged" is
+// honest (constraints met), and re-solves are cheap. The plans' x[1] may
+// itself violate a row slightly (the least-violating plan of an infeasible
+// game steers past 0.6 rad at step 1), so many re-solves then carry
+// input_error initial_state_violates and can only be infeasible.
+// Measured (solver of commit 0b1246c): cold infeasible after 119
+// iterations; warm all infeasible, mean 11.2 (max 82). Trust-region solver:
+// cold max_iterations (400); warm 199 infeasible + 1 max_iterations, mean
+// 5.4. Bound: cold / 3.
+TEST(RecedingHorizon, HostileRelativeWindowNeverFails) {
+  static Spec spec = scenario::oncoming<double, 150>(steps_before(2.5, 0.1));
+  const Record run = receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_LE(mean_warm(run), run.cold_iterations / 3.0);
+}
+
+// T_adv = 2.5 s fixed in world time: the window [0, 25) slides to
+// [0, max(0, 25 - s)) and is empty from the 25th re-solve on, after which
+// the game is the benign one and must be solved, and stay solved: converged,
+// or at worst infeasible with a violation within 10 tol_constraint (1 cm).
+// Measured (solver of commit 0b1246c): cold infeasible after 119
+// iterations; re-solves infeasible up to the 37th, converged from the 38th
+// on (163 of 200), worst violation after that 3.6e-4; mean 2.5 iterations.
+// Trust-region solver: converged from the 140th on (61 of 200), mean 4.4.
+// Bound: cold / 10.
+TEST(RecedingHorizon, AbsoluteWindowSlidesAndTheGameBecomesSolvable) {
+  static Spec spec = scenario::oncoming<double, 150>(steps_before(2.5, 0.1));
+  spec.anchor = WindowAnchor::absolute;
+  const Record run = receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_EQ(spec.window[1].begin, 0);
+  EXPECT_EQ(spec.window[1].end, 0);
+  ASSERT_GE(run.first_converged, 1);
+  // The window empties at re-solve 25, but x_0 follows the imagined
+  // adversary, which has closed in by then: the ego's proximity row stays
+  // unreachable until the cars have passed. Measured: first converged at 140
+  // (trust-region solver), 38 with the earlier merit line search.
+  EXPECT_LE(run.first_converged, 160);
+  EXPECT_EQ(run.unfinished_after_first_converged, 0);
+  EXPECT_LE(run.max_violation_after_first_converged, 10 * SolverOptions<double>().tol_constraint);
+  EXPECT_LE(mean_warm(run), run.cold_iterations / 10.0);
+}
+
+// shift_windows on its own: absolute windows that start later than step 0
+// move by s and clamp at 0; relative ones do not move.
+TEST(RecedingHorizon, ShiftMovesOnlyAbsoluteWindows) {
+  static Spec spec = scenario::oncoming<double, 150>(0);
+  for (const int s : {0, 1, 5, 10, 29, 30, 31, 200}) {
+    spec.window[1] = Window{10, 30};
+    spec.anchor = WindowAnchor::absolute;
+    shift_windows(spec, s);
+    EXPECT_EQ(spec.window[1].begin, std::max(0, 10 - s)) << s;
+    EXPECT_EQ(spec.window[1].end, std::max(0, 30 - s)) << s;
+    EXPECT_EQ(spec.window[0].end, 0);
+    spec.window[1] = Window{10, 30};
+    spec.anchor = WindowAnchor::relative;
+    shift_windows(spec, s);
+    EXPECT_EQ(spec.window[1].begin, 10) << s;
+    EXPECT_EQ(spec.window[1].end, 30) << s;
+  }
+}
+
+}  // namespace
+}  // namespace vigil::planner

@@ -1,0 +1,247 @@
+// The LQ feedback Nash step (math.md §6.4) against the definition of a
+// feedback Nash equilibrium: with every other player held to the planner's
+// strategy, each player's own best response (a single-player LQ problem
+// solved here by the textbook Riccati recursion, independent of the
+// planner's coupled solve) is exactly the planner's gain and feed-forward.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <random>
+
+#include "planner/dynamics/bicycle6.hpp"
+#include "planner/dynamics/players.hpp"
+#include "planner/dynamics/unicycle4.hpp"
+#include "planner/lq/lq_feedback_nash.hpp"
+#include "planner/lq/lq_game.hpp"
+
+namespace vigil::planner {
+namespace {
+
+// Three players of unequal state sizes, so block offsets are exercised.
+using P = Players<double, 5, Bicycle6<double>, Unicycle4<double>, Bicycle6<double>>;
+constexpr int K = P::K, N = P::N, n = P::n, m = P::m, mi = 2;  // every model has 2 controls
+using Mat = Eigen::Matrix<double, n, n>;
+using Vec = Eigen::Matrix<double, n, 1>;
+using Bi = Eigen::Matrix<double, n, mi>;  // B_i: player i's columns of the joint B
+using Gi = Eigen::Matrix<double, mi, n>;
+using Ui = Eigen::Matrix<double, mi, 1>;
+
+// The game as plain dense data (fixed-size: EIGEN_NO_MALLOC is on). Player
+// i's stage cost: 1/2 x'Q_i x + l_i'x + 1/2 u_i'R_i u_i + r_i'u_i.
+struct DenseGame {
+  std::array<Mat, K> A;  // block diagonal
+  std::array<std::array<Bi, N>, K> B;
+  std::array<std::array<Mat, N>, K + 1> Q;
+  std::array<std::array<Vec, N>, K + 1> l;
+  std::array<std::array<Ui, N>, K> R;  // diagonal
+  std::array<std::array<Ui, N>, K> r;
+};
+
+template <int R, int C>
+Eigen::Matrix<double, R, C> random_matrix(std::mt19937& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> d(lo, hi);
+  Eigen::Matrix<double, R, C> M;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < C; ++j) M(i, j) = d(rng);
+  return M;
+}
+
+// A_i near identity (so 5 steps stay well scaled), random B_i, SPD Q_i
+// coupling all players' states, positive diagonal R_i, random l_i, r_i.
+DenseGame random_game(std::mt19937& rng) {
+  DenseGame g;
+  for (int k = 0; k <= K; ++k) {
+    if (k < K) {
+      g.A[k].setZero();
+      static_for<N>([&](auto I) {
+        constexpr int o = P::state_offset[I], ni = P::state_dim[I];
+        g.A[k].block<ni, ni>(o, o) =
+            Eigen::Matrix<double, ni, ni>::Identity() + random_matrix<ni, ni>(rng, -0.3, 0.3);
+        g.B[k][I].setZero();
+        g.B[k][I].template middleRows<ni>(o) = random_matrix<ni, mi>(rng, -1, 1);
+        g.R[k][I] = random_matrix<mi, 1>(rng, 0.5, 2);
+        g.r[k][I] = random_matrix<mi, 1>(rng, -1, 1);
+      });
+    }
+    for (int i = 0; i < N; ++i) {
+      const Mat M = random_matrix<n, n>(rng, -1, 1);
+      g.Q[k][i] = M * M.transpose() / n + 0.1 * Mat::Identity();
+      g.l[k][i] = random_matrix<n, 1>(rng, -1, 1);
+    }
+  }
+  return g;
+}
+
+LinearModel<P> linear_model(const DenseGame& g, int k) {
+  LinearModel<P> lin;
+  static_for<N>([&](auto I) {
+    constexpr int o = P::state_offset[I], ni = P::state_dim[I];
+    std::get<I>(lin.A) = g.A[k].block<ni, ni>(o, o);
+    std::get<I>(lin.B) = g.B[k][I].template middleRows<ni>(o);
+  });
+  return lin;
+}
+
+// quad.R and quad.r are in joint control order: player i's at control_offset[i].
+QuadraticModel<P> quadratic_model(const DenseGame& g, int k) {
+  QuadraticModel<P> q;
+  q.set_zero();
+  for (int i = 0; i < N; ++i) {
+    q.Q[i] = g.Q[k][i];
+    q.l[i] = g.l[k][i];
+    if (k < K) {
+      q.R.segment<mi>(P::control_offset[i]) = g.R[k][i];
+      q.r.segment<mi>(P::control_offset[i]) = g.r[k][i];
+    }
+  }
+  return q;
+}
+
+struct Strategies {
+  std::array<Gain<P>, K> gain;  // u_k = -gain_k x_k - alpha_k
+  std::array<Eigen::Matrix<double, m, 1>, K> alpha;
+  ValueFunctions<P> V0;  // every player's value function at k = 0
+  bool regularised = false;
+};
+
+Strategies planner_solution(const DenseGame& g) {
+  Strategies s;
+  ValueFunctions<P> V;
+  for (int i = 0; i < N; ++i) {
+    V.Z[i] = g.Q[K][i];
+    V.zeta[i] = g.l[K][i];
+  }
+  for (int k = K - 1; k >= 0; --k)
+    s.regularised |=
+        lq_feedback_nash_step(linear_model(g, k), quadratic_model(g, k), V, s.gain[k], s.alpha[k])
+            .regularised;
+  s.V0 = V;
+  return s;
+}
+
+struct BestResponse {
+  std::array<Gi, K> gain;
+  std::array<Ui, K> alpha;
+  Mat Z0;
+  Vec z0;
+};
+
+// Player i's LQ problem with u_j = -P_j x - alpha_j fixed for j != i:
+//   x' = At x + B_i u_i + c,  At = A - sum_j B_j P_j,  c = -sum_j B_j alpha_j,
+// solved by completing the square on V(x) = 1/2 x'Z x + z'x.
+BestResponse best_response(const DenseGame& g, const Strategies& s, int i) {
+  BestResponse br;
+  Mat Z = g.Q[K][i];
+  Vec z = g.l[K][i];
+  for (int k = K - 1; k >= 0; --k) {
+    Mat At = g.A[k];
+    Vec c = Vec::Zero();
+    for (int j = 0; j < N; ++j) {
+      if (j == i) continue;
+      const int cj = P::control_offset[j];
+      At -= g.B[k][j] * s.gain[k].middleRows<mi>(cj);
+      c -= g.B[k][j] * s.alpha[k].segment<mi>(cj);
+    }
+    const Bi& B = g.B[k][i];
+    const Eigen::Matrix<double, mi, mi> Huu =
+        Eigen::Matrix<double, mi, mi>(g.R[k][i].asDiagonal()) + B.transpose() * Z * B;
+    const Gi Hux = B.transpose() * Z * At;
+    const Ui hu = g.r[k][i] + B.transpose() * (Z * c + z);
+    const Eigen::LLT<Eigen::Matrix<double, mi, mi>> llt(Huu);
+    br.gain[k] = llt.solve(Hux);
+    br.alpha[k] = llt.solve(hu);
+    const Mat Znew = g.Q[k][i] + At.transpose() * Z * At - Hux.transpose() * br.gain[k];
+    z = g.l[k][i] + At.transpose() * (Z * c + z) - Hux.transpose() * br.alpha[k];
+    Z = 0.5 * (Znew + Znew.transpose());
+  }
+  br.Z0 = Z;
+  br.z0 = z;
+  return br;
+}
+
+// Relative error ||a - b|| / ||b||. The problems are well conditioned
+// (R >= 0.5, Q >= 0.1 I, |A - I| <= 0.3): two different elimination orders
+// agree to ~1e-13, so 1e-9 catches any wrong term while tolerating round-off.
+template <typename A, typename B>
+double rel_err(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+constexpr double kTol = 1e-9;
+
+TEST(LqFeedbackNash, EachPlayersStrategyIsItsBestResponseToTheOthers) {
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 5; ++trial) {
+    const DenseGame g = random_game(rng);
+    const Strategies s = planner_solution(g);
+    ASSERT_FALSE(s.regularised) << "trial " << trial;
+    for (int i = 0; i < N; ++i) {
+      const BestResponse br = best_response(g, s, i);
+      const int ci = P::control_offset[i];
+      for (int k = 0; k < K; ++k) {
+        EXPECT_LT(rel_err(s.gain[k].middleRows<mi>(ci), br.gain[k]), kTol)
+            << "P of player " << i << ", step " << k << ", trial " << trial;
+        EXPECT_LT(rel_err(s.alpha[k].segment<mi>(ci), br.alpha[k]), kTol)
+            << "alpha of player " << i << ", step " << k << ", trial " << trial;
+      }
+      // The planner's value function is player i's optimal cost-to-go.
+      EXPECT_LT(rel_err(s.V0.Z[i], br.Z0), kTol) << "Z of player " << i << ", trial " << trial;
+      EXPECT_LT(rel_err(s.V0.zeta[i], br.z0), kTol)
+          << "zeta of player " << i << ", trial " << trial;
+    }
+  }
+}
+
+// The merit of math.md §6.5 is the squared gradient of each J_i in its own
+// controls with the others on their feedback. Along the LQ equilibrium's own
+// trajectory (from any x_0) each player's controls minimise its J_i given the
+// others, so that gradient is zero: evaluated with the cost gradients at the
+// trajectory, l_i + Q_i x_k and r_i + R_i u_i,k, the merit vanishes. A
+// perturbed feed-forward must show.
+TEST(LqFeedbackNash, FeedbackGradientVanishesAlongTheEquilibriumTrajectory) {
+  std::mt19937 rng(42);
+  const DenseGame g = random_game(rng);
+  const Strategies s = planner_solution(g);
+  ASSERT_FALSE(s.regularised);
+  const Vec x0 = random_matrix<n, 1>(rng, -1, 1);
+
+  auto merit_along = [&](const std::array<Eigen::Matrix<double, m, 1>, K>& alpha, double& scale) {
+    std::array<Vec, K + 1> x;
+    std::array<Eigen::Matrix<double, m, 1>, K> u;
+    x[0] = x0;
+    for (int k = 0; k < K; ++k) {
+      u[k] = -s.gain[k] * x[k] - alpha[k];
+      x[k + 1] = g.A[k] * x[k];
+      for (int j = 0; j < N; ++j) x[k + 1] += g.B[k][j] * u[k].segment<mi>(P::control_offset[j]);
+    }
+    std::array<Vec, N> lambda;
+    for (int i = 0; i < N; ++i) lambda[i] = g.l[K][i] + g.Q[K][i] * x[K];
+    double merit = 0;
+    scale = 0;
+    for (int k = K - 1; k >= 0; --k) {
+      QuadraticModel<P> q = quadratic_model(g, k);
+      for (int i = 0; i < N; ++i) q.l[i] += g.Q[k][i] * x[k];
+      q.r += q.R.cwiseProduct(u[k]);
+      scale += q.r.squaredNorm();
+      merit += feedback_gradient_step(linear_model(g, k), q, s.gain[k], lambda);
+    }
+    return merit;
+  };
+
+  double scale = 0;
+  const double merit = merit_along(s.alpha, scale);
+  ASSERT_GT(scale, 1.0) << "the cost gradients must not vanish trivially";
+  // Round-off leaves gradients of ~1e-14 relative, squared ~1e-28.
+  EXPECT_LT(merit, 1e-20 * scale);
+
+  auto perturbed = s.alpha;
+  perturbed[2](0) += 1e-3;  // player 0 deviates once
+  double scale_p = 0;
+  const double merit_p = merit_along(perturbed, scale_p);
+  EXPECT_GT(merit_p, 1e-10 * scale_p);
+}
+
+}  // namespace
+}  // namespace vigil::planner
