@@ -111,11 +111,14 @@ using namespace vigil::planner::scenario;
   BENCHMARK_CAPTURE(warm, name, make, t_adv)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(backward, name, make, t_adv)->Unit(benchmark::kMillisecond);
 
-// The T_adv of each game is the middle of its sweep (scenarios.md).
-VIGIL_BENCH_GAME(oncoming_K100_tadv2 .5, (&oncoming<double, 100>), 2.5)
-VIGIL_BENCH_GAME(oncoming_K150_tadv2 .5, (&oncoming<double, 150>), 2.5)
-VIGIL_BENCH_GAME(intersection_K100_tadv0 .5, (&intersection<double, 100>), 0.5)
-VIGIL_BENCH_GAME(intersection_K150_tadv0 .5, (&intersection<double, 150>), 0.5)
+// Each game at the first point of its sweep (where every game converges) and
+// at a middle one (scenarios.md).
+VIGIL_BENCH_GAME(oncoming_K100_tadv0, (&oncoming<double, 100>), 0.0)
+VIGIL_BENCH_GAME(oncoming_K150_tadv0, (&oncoming<double, 150>), 0.0)
+VIGIL_BENCH_GAME(oncoming_K100_tadv2p5, (&oncoming<double, 100>), 2.5)
+VIGIL_BENCH_GAME(oncoming_K150_tadv2p5, (&oncoming<double, 150>), 2.5)
+VIGIL_BENCH_GAME(intersection_K100_tadv0p5, (&intersection<double, 100>), 0.5)
+VIGIL_BENCH_GAME(intersection_K150_tadv0p5, (&intersection<double, 150>), 0.5)
 VIGIL_BENCH_GAME(merge_K100_tadv1, (&merge<double, 100>), 1.0)
 VIGIL_BENCH_GAME(merge_K150_tadv1, (&merge<double, 150>), 1.0)
 
