@@ -3,11 +3,11 @@
 // fixed-size blocks. Given every player's value function at k+1 it returns
 // the strategies u_i = -P_i dx - alpha_i at k and the value functions at k.
 #include <Eigen/Core>
-#include <Eigen/LU>
 #include <tuple>
 
 #include "planner/core/static_for.hpp"
 #include "planner/lq/lq_game.hpp"
+#include "planner/lq/small_lu.hpp"
 
 namespace vigil::planner {
 
@@ -47,16 +47,17 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
   });
 
   LqStepResult<P> result;
-  Eigen::PartialPivLU<Eigen::Matrix<Scalar, m, m>> lu(S);
   // S is not symmetric; a tiny pivot means some player's best response is
   // ill-posed at this step. Shift and count rather than divide by ~0.
-  if (!(lu.rcond() > Scalar(1e-12))) {
+  Eigen::Matrix<Scalar, m, m> LU = S;
+  Eigen::Matrix<Scalar, m, n + 1> X = Y;
+  if (!(lu_solve_in_place(LU, X) > Scalar(1e-12))) {
     const Scalar shift = Scalar(1e-6) * (Scalar(1) + S.diagonal().cwiseAbs().maxCoeff());
     S.diagonal().array() += shift;
-    lu.compute(S);
+    X = Y;
+    lu_solve_in_place(S, X);
     result.regularised = true;
   }
-  const Eigen::Matrix<Scalar, m, n + 1> X = lu.solve(Y);
   gain = X.template leftCols<n>();
   alpha = X.col(n);
 
@@ -82,13 +83,17 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
     const Eigen::Matrix<Scalar, mi, 1> own =
         Ri.cwiseProduct(alpha.template segment<mi>(ci)) - quad.r.template segment<mi>(ci);
     V.zeta[i] = F.transpose().lazyProduct(carried) + quad.l[i] + Pi.transpose().lazyProduct(own);
-    const Eigen::Matrix<Scalar, n, n> ZF = V.Z[i].lazyProduct(F);
-    const Eigen::Matrix<Scalar, mi, n> RP = Ri.asDiagonal() * Pi;
-    Eigen::Matrix<Scalar, n, n> Znew = F.transpose().lazyProduct(ZF);
-    Znew.noalias() += Pi.transpose().lazyProduct(RP);
-    Znew += quad.Q[i];
-    // Keep Z exactly symmetric so round-off does not accumulate over K steps.
-    V.Z[i] = Scalar(0.5) * (Znew + Znew.transpose());
+    // F' Z' F + P_i' R_ii P_i = H' G with H = [F; P_i], G = [Z' F; R_ii P_i]:
+    // one product, and only its upper triangle (Z is symmetric), mirrored so
+    // round-off cannot make Z drift from symmetry over K steps.
+    Eigen::Matrix<Scalar, n + mi, n> H, G;
+    H.template topRows<n>() = F;
+    H.template bottomRows<mi>() = Pi;
+    G.template topRows<n>() = V.Z[i].lazyProduct(F);
+    G.template bottomRows<mi>() = Ri.asDiagonal() * Pi;
+    Eigen::Matrix<Scalar, n, n> Znew = quad.Q[i];
+    Znew.template triangularView<Eigen::Upper>() += H.transpose().lazyProduct(G);
+    V.Z[i] = Znew.template selfadjointView<Eigen::Upper>();
   });
   return result;
 }
