@@ -21,7 +21,8 @@ constexpr double lq_step_flops() {
     f += 2.0 * P::state_dim[j] * P::control_dim[j] * (n + 1);  // F, beta
   for (int i = 0; i < P::N; ++i) {
     const double mi = P::control_dim[i];
-    f += 4 * n * n * n + 2 * mi * n * n + 6 * n * n;  // F' Z F, P' R P, zeta
+    // Z' F, the upper triangle of [F; P_i]' [Z' F; R P_i], zeta
+    f += 2 * n * n * n + n * (n + 1) * (n + mi) + 6 * n * n;
   }
   return f;
 }

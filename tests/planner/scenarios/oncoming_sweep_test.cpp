@@ -8,9 +8,9 @@
 // the 30 m gap before its window ends if the ego brakes, so a feasible plan
 // exists. Today the solver does not find it: as the proximity penalty grows,
 // the LQ feedback gains grow (to ~1e4), the rollout needs tiny steps, and the
-// iteration budget runs out (status "max_iterations", violation 0.62 m). Nor
-// does it report 5 s as infeasible. Both are kept as disabled tests that
-// state the required result.
+// solve ends "infeasible" or "max_iterations" (violation 0.62 m; which one
+// depends on round-off). Nor is 5 s reliably reported infeasible. Both are
+// kept as disabled tests that state the required result.
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
 
