@@ -17,3 +17,6 @@ if(VIGIL_LONG_TESTS)
   # 200 receding-horizon re-solves with warm starts (math.md §7).
   vigil_test(vigil-test-receding-horizon solver receding_horizon_test.cpp)
 endif()
+
+# Single precision: the same game converges in float and matches double.
+vigil_test(vigil-test-float solver float_test.cpp)
