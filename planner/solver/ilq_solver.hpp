@@ -293,14 +293,6 @@ class IlqSolver {
     return false;
   }
 
-  static bool strategy_is_finite(const Trajectory<P>& traj, const std::array<Gain<P>, K>& gain) {
-    for (int k = 0; k <= K; ++k)
-      if (!traj.x[k].allFinite()) return false;
-    for (int k = 0; k < K; ++k)
-      if (!traj.u[k].allFinite() || !gain[k].allFinite()) return false;
-    return true;
-  }
-
   // Violations count from step 1: x_0 is measured, not planned, so a plan
   // that starts outside a bound and recovers by the next step is feasible
   // (the note initial_state_violates still says it started outside).

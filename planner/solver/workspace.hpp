@@ -15,6 +15,16 @@ struct Trajectory {
   std::array<typename P::Control, P::K> u;
 };
 
+// A strategy (plan and gains) that may be handed to a caller.
+template <typename P>
+bool strategy_is_finite(const Trajectory<P>& traj, const std::array<Gain<P>, P::K>& gain) {
+  for (int k = 0; k <= P::K; ++k)
+    if (!traj.x[k].allFinite()) return false;
+  for (int k = 0; k < P::K; ++k)
+    if (!traj.u[k].allFinite() || !gain[k].allFinite()) return false;
+  return true;
+}
+
 template <typename Spec, int MaxMerit = 64>
 struct Workspace {
   using P = typename Spec::P;

@@ -14,20 +14,6 @@
 
 namespace vigil::tools {
 
-inline const char* integrator_name(planner::Integrator i) {
-  return i == planner::Integrator::rk4 ? "rk4" : "euler";
-}
-
-template <typename Spec, typename WS>
-bool solution_is_finite(const WS& ws) {
-  constexpr int K = Spec::P::K;
-  for (int k = 0; k <= K; ++k)
-    if (!ws.solution.x[k].allFinite()) return false;
-  for (int k = 0; k < K; ++k)
-    if (!ws.solution.u[k].allFinite() || !ws.gain[k].allFinite()) return false;
-  return true;
-}
-
 template <int I, typename Spec>
 double wheelbase_of(const Spec& spec) {
   if constexpr (Spec::P::has_steering[I])
@@ -73,13 +59,14 @@ nlohmann::json solution_json(const char* scenario, double t_adv_s, const Spec& s
   j["scenario"] = scenario;
   j["dt"] = double(spec.dt_s);
   j["steps"] = K;
-  j["integrator"] = integrator_name(spec.discretisation.integrator);
+  j["integrator"] = planner::to_string(spec.discretisation.integrator);
   if (spec.discretisation.integrator == planner::Integrator::rk4)
     j["substeps"] = spec.discretisation.substeps;
   j["t_adv"] = t_adv_s;
   j["players"] = players_json(spec, std::make_index_sequence<P::N>{});
   const bool finite = st.status != planner::SolveStatus::invalid_input &&
-                      solution_is_finite<Spec>(ws) && std::isfinite(double(st.max_violation));
+                      planner::strategy_is_finite(ws.solution, ws.gain) &&
+                      std::isfinite(double(st.max_violation));
   const planner::SolveStatus status = finite ? st.status : planner::SolveStatus::diverged;
   j["status"] = planner::to_string(status);
   if (st.status == planner::SolveStatus::invalid_input)
