@@ -25,6 +25,8 @@ if(VIGIL_SANITIZE)
 endif()
 
 add_subdirectory(planner)
+add_subdirectory(hal)
+add_subdirectory(firmware)
 
 if(VIGIL_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev
   python3-matplotlib python3-numpy
+  # cross targets (issue 3): aarch64 Linux and bare-metal Cortex-M7, run under QEMU
+  crossbuild-essential-arm64
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  qemu-user qemu-system-arm
 )
 
 missing=()

@@ -1,0 +1,358 @@
+#pragma once
+// The cyclic executive (architecture.md): every replan period it reads,
+// validates, solves under a deadline, and reports; every command period it
+// applies the executed strategy u_k - P_k (x - x_k). All memory is inside
+// this object, which targets place in static storage.
+#include <cstdint>
+
+#include "firmware/active_plan.hpp"
+#include "firmware/input_validation.hpp"
+#include "firmware/loop_config.hpp"
+#include "firmware/mode_machine.hpp"
+#include "firmware/perf_counters.hpp"
+#include "firmware/safe_stop.hpp"
+#include "hal/actuator.hpp"
+#include "hal/clock.hpp"
+#include "hal/telemetry.hpp"
+#include "hal/vehicle_state.hpp"
+#include "hal/watchdog.hpp"
+#include "planner/solver/constraint_state.hpp"
+#include "planner/solver/ilq_solver.hpp"
+#include "planner/solver/warm_start.hpp"
+
+namespace vigil::firmware {
+
+struct Hal {
+  hal::Clock& clock;
+  hal::VehicleStateSource& states;
+  hal::ActuatorSink& actuator;
+  hal::TelemetrySink& telemetry;
+  hal::Watchdog& watchdog;
+};
+
+template <typename Spec>
+class PlannerLoop {
+ public:
+  using P = typename Spec::P;
+  using Scalar = typename P::Scalar;
+  using Solver = planner::IlqSolver<Spec>;
+  static constexpr int K = P::K;
+  static_assert(P::template Model<0>::kStates == 6, "the ego is a bicycle6 car");
+
+  enum class InitError : std::uint8_t { none, config, spec };
+
+  // INIT: takes the game and the configuration. Nothing is allocated here
+  // or later; the object itself is the memory.
+  InitError init(const Hal& hal, const Spec& spec, const LoopConfig& cfg) {
+    hal_ = &hal;
+    cfg_ = cfg;
+    spec_ = spec;
+    config_error_ = check(cfg, double(spec.dt_s));
+    if (config_error_ != ConfigError::none) return InitError::config;
+    if (planner::validate(spec) != planner::InputError::none) return InitError::spec;
+    step_us_ = hal::Micros(double(spec.dt_s) * 1e6 + 0.5);
+    opt_.max_iterations = cfg.max_iterations;
+    modes_ = ModeMachine(cfg.max_fallback_cycles);
+    const hal::Micros t = hal.clock.now_us();
+    next_cycle_us_ = t;
+    next_tick_us_ = t;
+    ready_to_run_ = true;
+    return InitError::none;
+  }
+
+  // One replan cycle and the command ticks up to the next one.
+  void run_cycle() {
+    if (!ready_to_run_) return;
+    hal::Clock& clock = hal_->clock;
+    hal::Micros t_c = next_cycle_us_;
+    clock.sleep_until_us(t_c);
+    const hal::Micros start = clock.now_us();
+    if (start >= t_c + cfg_.replan_period_us) {  // whole cycles were missed
+      const hal::Micros missed = (start - t_c) / cfg_.replan_period_us;
+      counters_.slips += std::uint32_t(missed);
+      t_c += missed * cfg_.replan_period_us;
+      next_tick_us_ = t_c;
+      event(hal::EventCode::slip, std::uint32_t(missed), t_c);
+    }
+    if (counters_.cycles > 0) record_interval(counters_, start - last_start_us_, cfg_.replan_period_us);
+    last_start_us_ = start;
+    ++counters_.cycles;
+    cycle_us_ = t_c;
+    release_us_ = t_c + cfg_.solve_budget_us;
+
+    serve_ticks(t_c, false);  // the tick at t_c, with the plan being executed
+    const CycleOutcome outcome = replan(t_c);
+    const hal::Mode before = modes_.mode();
+    const hal::Mode after = modes_.step(outcome);
+    if (after != before) mode_changed(before, after, t_c);
+    if (outcome == CycleOutcome::no_plan && before != hal::Mode::safe_stop && plan_.valid) {
+      ++counters_.fallbacks;
+      event(hal::EventCode::fallback, std::uint32_t(modes_.consecutive_fallbacks()), t_c);
+    }
+    publish_status(t_c);
+    hal_->watchdog.kick();
+    next_cycle_us_ = t_c + cfg_.replan_period_us;
+    if (resync_) {  // INIT's solve took as long as it took: start the cycle grid now
+      resync_ = false;
+      next_cycle_us_ = next_tick_us_ = clock.now_us();
+      return;
+    }
+    serve_ticks(next_cycle_us_ - 1, true);
+  }
+
+  hal::Mode mode() const { return modes_.mode(); }
+  const hal::LoopCounters& counters() const { return counters_; }
+  const typename Solver::Stats& last_stats() const { return ws_.stats; }
+  const ActivePlan<Spec>& plan() const { return plan_; }
+  ConfigError config_error() const { return config_error_; }
+  const Spec& spec() const { return spec_; }
+  Scalar min_separation_m() const { return min_separation_m_; }
+  planner::SolveStatus last_status() const { return last_status_; }
+
+ private:
+  struct Deadline {
+    PlannerLoop* loop;
+    bool expired() const {
+      const hal::Micros now = loop->hal_->clock.now_us();
+      loop->serve_ticks(now < loop->release_us_ ? now : loop->release_us_ - 1, false);
+      return loop->hal_->clock.now_us() >= loop->release_us_;
+    }
+  };
+
+  CycleOutcome replan(hal::Micros t_c) {
+    if (modes_.mode() == hal::Mode::safe_stop) return CycleOutcome::no_plan;
+    hal::VehicleStates in;
+    typename P::State x0;
+    Measured measured;
+    std::optional<hal::RejectReason> why;
+    if (!hal_->states.read(in))
+      why = hal::RejectReason::read_failed;
+    else
+      why = to_game_state<P>(in, hal_->clock.now_us(), cfg_, x0, measured);
+    if (why) {
+      record_reject(counters_, *why);
+      event(hal::EventCode::input_rejected, std::uint32_t(*why), t_c);
+      return exhausted(t_c) ? CycleOutcome::plan_exhausted : CycleOutcome::no_plan;
+    }
+    update_separation(x0);
+    spec_.x0 = x0;
+    if (modes_.mode() == hal::Mode::init) return bootstrap(t_c);
+
+    // The workspace holds the last usable solve (or INIT's guess); after an
+    // unusable one it is refilled from the executed plan. A plan moves on by
+    // the whole steps since its x_0; the guess has no time of its own.
+    staged_ = false;
+    bool warm = ws_holds_guess_;
+    if (plan_.valid && (!ws_holds_guess_ || ws_guess_is_plan_)) {
+      if (!ws_holds_guess_) plan_.restore(ws_);
+      const long long s = plan_.steps_at(measured.stamp_us, step_us_);
+      planner::shift_solution(spec_, ws_, s < 0 ? 0 : int(s));
+      warm = true;
+    }
+    const Scalar fallback_violation = plan_.valid ? fallback_violation_from(x0) : Scalar(0);
+    const hal::Micros t0 = hal_->clock.now_us();
+    Deadline deadline{this};
+    const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
+                          : Solver::solve(spec_, ws_, opt_, deadline);
+    const hal::Micros solve_us = hal_->clock.now_us() - t0;
+    record_solve(counters_, solve_us);
+    last_solve_us_ = clamp_us(solve_us);
+    last_status_ = st.status;
+    if (st.status == planner::SolveStatus::deadline) {
+      ++counters_.overruns;
+      event(hal::EventCode::overrun, clamp_us(solve_us), t_c);
+    }
+    if (!usable(st, plan_.valid, fallback_violation)) {
+      ws_holds_guess_ = false;
+      return exhausted(t_c) ? CycleOutcome::plan_exhausted : CycleOutcome::no_plan;
+    }
+    ws_holds_guess_ = true;
+    ws_guess_is_plan_ = true;
+    staged_ = true;
+    staged_t0_us_ = measured.stamp_us;
+    staged_infeasible_ = st.status == planner::SolveStatus::infeasible;
+    if (staged_infeasible_) {
+      ++counters_.infeasible_plans;
+      event(hal::EventCode::infeasible_plan, 0, t_c);
+    }
+    return CycleOutcome::fresh_plan;
+  }
+
+  // INIT: one cold solve with the iteration budget only (start-up, nothing
+  // is executed yet). Its result only seeds the first warm start; the world
+  // is not under the planner's control until READY's first released plan.
+  CycleOutcome bootstrap(hal::Micros t_c) {
+    const hal::Micros t0 = hal_->clock.now_us();
+    const auto& st = Solver::solve(spec_, ws_, opt_);
+    last_solve_us_ = clamp_us(hal_->clock.now_us() - t0);
+    last_status_ = st.status;
+    if (!usable(st, false, Scalar(0))) return CycleOutcome::no_plan;
+    ws_holds_guess_ = true;
+    ws_guess_is_plan_ = false;
+    mode_changed(hal::Mode::init, modes_.initialised(), t_c);
+    resync_ = true;
+    return CycleOutcome::bootstrap;
+  }
+
+  // The max violation of the shifted previous strategy rolled out from the
+  // new x_0: what the loop would execute without this cycle's solve.
+  Scalar fallback_violation_from(const typename P::State& x0) {
+    scratch_.x[0] = x0;
+    for (int k = 0; k < K; ++k) {
+      scratch_.u[k] = ws_.solution.u[k] - ws_.gain[k].lazyProduct(scratch_.x[k] - ws_.solution.x[k]);
+      planner::joint_step(spec_, scratch_.x[k], scratch_.u[k], scratch_.x[k + 1],
+                          static_cast<planner::LinearModel<P>*>(nullptr));
+    }
+    using Rows = std::array<Scalar, Spec::kMaxRows>;
+    return planner::max_violation(spec_, scratch_, 1, static_cast<Rows*>(nullptr)).max;
+  }
+
+  bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) const {
+    using S = planner::SolveStatus;
+    if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
+    switch (st.status) {
+      case S::converged:
+      case S::infeasible:
+        return true;
+      case S::max_iterations:
+      case S::deadline:
+        return st.iterations >= 1 && (!warm || st.max_violation <= fallback_violation);
+      case S::diverged:
+      case S::invalid_input:
+        return false;
+    }
+    return false;
+  }
+
+  bool exhausted(hal::Micros t_c) const {
+    return plan_.valid && plan_.steps_at(t_c, step_us_) >= K - 1;
+  }
+
+  // Command ticks with scheduled time <= up_to. Each is stamped with its
+  // scheduled time, so what is applied does not depend on when it was served.
+  void serve_ticks(hal::Micros up_to, bool sleep) {
+    while (next_tick_us_ <= up_to) {
+      if (sleep) hal_->clock.sleep_until_us(next_tick_us_);
+      const hal::Micros t = next_tick_us_;
+      const hal::Micros now = hal_->clock.now_us();
+      if (staged_ && t >= release_us_) {
+        plan_.take(ws_, staged_t0_us_, staged_infeasible_);
+        staged_ = false;
+      }
+      command(t);
+      record_command(counters_, now > t ? now - t : 0, cfg_.command_period_us);
+      next_tick_us_ += cfg_.command_period_us;
+    }
+  }
+
+  void command(hal::Micros t) {
+    if (modes_.mode() == hal::Mode::init) return;  // not in control yet
+    hal::VehicleStates in;
+    typename P::State z;
+    Measured measured;
+    const bool have_state = hal_->states.read(in) &&
+                            !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured);
+    if (have_state)
+      for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
+    hal::Command c;
+    if (modes_.mode() != hal::Mode::safe_stop && plan_.valid) {
+      typename P::State x_ref;
+      if (reference_at(plan_, t, step_us_, x_ref)) {
+        // Without a trusted measurement the plan's own state stands in: the
+        // feedback term vanishes and the feed-forward is applied.
+        const typename P::Control u = feedback_law(plan_, t, step_us_, have_state ? z : x_ref, x_ref);
+        c.steer_rate_rad_s = double(u(0));
+        c.jerk_m_s3 = double(u(1));
+        c.steer_rad = double(x_ref(4));
+        c.accel_m_s2 = double(x_ref(5));
+      } else {
+        const hal::Mode before = modes_.mode();
+        modes_.force_safe_stop();
+        mode_changed(before, hal::Mode::safe_stop, t);
+      }
+    }
+    if (modes_.mode() == hal::Mode::safe_stop)
+      c = safe_stop_command(spec_.lanes[0], last_ego_, cfg_.safe_stop_decel_m_s2,
+                            cfg_.safe_stop_jerk_m_s3);
+    c.stamp_us = t;
+    hal_->actuator.write(c);
+  }
+
+  void update_separation(const typename P::State& x) {
+    Scalar best = Scalar(1e30);
+    for (int i = 1; i < P::N; ++i) {
+      const int o = P::state_offset[i];
+      const Scalar d = std::sqrt((x(0) - x(o)) * (x(0) - x(o)) + (x(1) - x(o + 1)) * (x(1) - x(o + 1)));
+      if (d < best) best = d;
+    }
+    last_separation_m_ = best;
+    if (best < min_separation_m_) min_separation_m_ = best;
+  }
+
+  void mode_changed(hal::Mode from, hal::Mode to, hal::Micros t) {
+    ++counters_.mode_transitions;
+    hal::EventFrame e;
+    e.code = hal::EventCode::mode_change;
+    e.from = from;
+    e.mode = to;
+    e.detail = std::uint32_t(to);
+    send(e, t);
+  }
+
+  void event(hal::EventCode code, std::uint32_t detail, hal::Micros t) {
+    hal::EventFrame e;
+    e.code = code;
+    e.from = modes_.mode();
+    e.mode = modes_.mode();
+    e.detail = detail;
+    send(e, t);
+  }
+
+  void send(hal::EventFrame& e, hal::Micros t) {
+    e.seq = event_seq_++;
+    e.time_us = t;
+    if (!hal_->telemetry.publish(e)) ++counters_.telemetry_drops;
+  }
+
+  void publish_status(hal::Micros t) {
+    hal::StatusFrame f;
+    f.seq = status_seq_++;
+    f.time_us = t;
+    f.mode = modes_.mode();
+    f.solve_status = std::uint8_t(last_status_);
+    f.plan_fresh = staged_;
+    f.solve_us = last_solve_us_;
+    f.iterations = std::uint16_t(ws_.stats.iterations);
+    f.max_violation = double(ws_.stats.max_violation);
+    f.players = P::N;
+    for (int i = 0; i < P::N; ++i) f.cost[i] = double(ws_.stats.cost[i]);
+    f.min_separation_m = double(last_separation_m_);
+    f.counters = counters_;
+    if (!hal_->telemetry.publish(f)) ++counters_.telemetry_drops;
+  }
+
+  const Hal* hal_ = nullptr;
+  LoopConfig cfg_{};
+  ConfigError config_error_ = ConfigError::none;
+  Spec spec_{};
+  planner::SolverOptions<Scalar> opt_{};
+  typename Solver::WS ws_{};
+  ActivePlan<Spec> plan_{};
+  planner::Trajectory<P> scratch_{};
+  ModeMachine modes_{LoopConfig{}.max_fallback_cycles};
+  hal::LoopCounters counters_{};
+  hal::Micros step_us_ = 100000;
+  hal::Micros next_cycle_us_ = 0, next_tick_us_ = 0, last_start_us_ = 0;
+  hal::Micros cycle_us_ = 0, release_us_ = 0, staged_t0_us_ = 0;
+  bool staged_ = false, staged_infeasible_ = false, ready_to_run_ = false;
+  bool ws_holds_guess_ = false;    // ws_ has a finite strategy to warm-start from
+  bool ws_guess_is_plan_ = false;  // ... and it is the executed plan's (times apply)
+  bool resync_ = false;
+  planner::SolveStatus last_status_ = planner::SolveStatus::invalid_input;
+  std::uint32_t last_solve_us_ = 0;
+  std::uint32_t status_seq_ = 0, event_seq_ = 0;
+  double last_ego_[6] = {0, 0, 0, 0, 0, 0};
+  Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);
+};
+
+}  // namespace vigil::firmware

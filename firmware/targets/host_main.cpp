@@ -1,0 +1,62 @@
+// vigil-firmware-host: the planner loop on the posix HAL (real time) against
+// the built-in kinematic plant, oncoming scenario, closed loop. The same
+// source is the aarch64 Linux target.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "firmware/targets/oncoming_run.hpp"
+#include "hal/null_telemetry.hpp"
+#include "hal/posix/posix_clock.hpp"
+#include "hal/posix/stdout_console.hpp"
+#include "hal/software_watchdog.hpp"
+
+namespace {
+
+vigil::firmware::OncomingRun<double, 150> g_run;  // all loop memory, static
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: vigil-firmware-host [--cycles N] [--t-adv SECONDS] [--budget-ms MS]\n"
+               "  runs the oncoming game closed-loop at 10 Hz replanning, 100 Hz commands\n");
+}
+
+bool parse_number(const char* text, double lo, double hi, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && out >= lo && out <= hi;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  vigil::firmware::RunOptions opt;
+  vigil::firmware::LoopConfig cfg;
+  for (int a = 1; a < argc; ++a) {
+    double v = 0;
+    const bool has_value = a + 1 < argc;
+    if (std::strcmp(argv[a], "--cycles") == 0 && has_value && parse_number(argv[a + 1], 1, 1e6, v)) {
+      opt.cycles = int(v);
+    } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value &&
+               parse_number(argv[a + 1], 0, 15, v)) {
+      opt.t_adv_s = v;
+    } else if (std::strcmp(argv[a], "--budget-ms") == 0 && has_value &&
+               parse_number(argv[a + 1], 0.001, 1e4, v)) {
+      cfg.solve_budget_us = vigil::hal::Micros(v * 1000);
+    } else {
+      std::fprintf(stderr, "vigil-firmware-host: bad argument '%s'%s\n", argv[a],
+                   has_value ? "" : " (or its value is missing)");
+      usage();
+      return 2;
+    }
+    ++a;
+  }
+  vigil::hal::posix::PosixClock clock;
+  vigil::hal::SoftwareWatchdog watchdog(clock, 2 * cfg.replan_period_us);
+  vigil::hal::NullTelemetry telemetry;
+  vigil::hal::posix::StdoutConsole console;
+  const int code = g_run.run(clock, watchdog, telemetry, console, opt, cfg);
+  std::printf("watchdog kicks=%u longest_gap_ms=%.1f expiries=%u\n", watchdog.kicks(),
+              double(watchdog.longest_gap_us()) * 1e-3, watchdog.expiries());
+  return code;
+}

@@ -1,0 +1,121 @@
+#pragma once
+// What the planner loop tells the world, as plain fixed-size structs handed
+// over by value (architecture.md: telemetry never blocks the loop). The
+// vocabulary (modes, reasons, counters) lives here because producer and
+// consumers share it, as PX4's message definitions do.
+#include <array>
+#include <cstdint>
+
+#include "hal/clock.hpp"
+#include "hal/vehicle_state.hpp"
+
+namespace vigil::hal {
+
+enum class Mode : std::uint8_t { init, ready, active, degraded, safe_stop };
+
+// Why a cycle's input never reached the solver.
+enum class RejectReason : std::uint8_t {
+  read_failed,    // the source returned nothing
+  agent_missing,  // fewer agents than the game has players
+  not_valid,      // the source flagged a state invalid
+  wrong_dim,      // state size does not match the player's model
+  non_finite,     // NaN or Inf
+  out_of_range,   // outside the physical envelope
+  stale,          // measured longer ago than the staleness bound
+  count_
+};
+inline constexpr int kRejectReasons = int(RejectReason::count_);
+
+// Deadline accounting of the loop (ArduPilot PerfInfo, PX4 perf counters).
+// Times in µs; "solve" is the solver call, "interval" is between cycle starts.
+struct LoopCounters {
+  std::uint32_t cycles = 0;
+  std::uint32_t solves = 0;
+  std::uint32_t solve_us_min = 0;
+  std::uint32_t solve_us_max = 0;
+  std::uint64_t solve_us_sum = 0;  // mean = sum / solves
+  std::uint32_t interval_us_min = 0;
+  std::uint32_t interval_us_max = 0;
+  std::uint32_t jitter_us_max = 0;  // max |interval - period|
+  std::uint32_t overruns = 0;       // the solve was stopped by its deadline
+  std::uint32_t slips = 0;          // cycle starts missed entirely (work ran past a whole period)
+  std::uint32_t fallbacks = 0;      // cycles that kept executing the previous plan
+  std::uint32_t infeasible_plans = 0;  // executed, flagged
+  std::uint32_t rejected_inputs = 0;
+  std::array<std::uint32_t, kRejectReasons> rejected_by_reason{};
+  std::uint32_t command_ticks = 0;
+  std::uint32_t command_late = 0;  // command ticks served more than one command period late
+  std::uint32_t command_late_us_max = 0;
+  std::uint32_t telemetry_drops = 0;  // frames the sink refused
+  std::uint32_t mode_transitions = 0;
+};
+
+struct StatusFrame {
+  std::uint32_t seq = 0;
+  Micros time_us = 0;  // cycle start
+  Mode mode = Mode::init;
+  std::uint8_t solve_status = 0;  // planner::SolveStatus
+  bool plan_fresh = false;        // this cycle's solve is being executed
+  std::uint32_t solve_us = 0;
+  std::uint16_t iterations = 0;
+  double max_violation = 0;  // of the executed plan (m, m/s, rad)
+  std::uint8_t players = 0;
+  std::array<double, kMaxAgents> cost{};  // J_i of this cycle's plan
+  double min_separation_m = 0;            // measured, ego to nearest agent
+  LoopCounters counters{};
+};
+
+enum class EventCode : std::uint8_t {
+  mode_change,     // detail: new mode, from: old mode
+  input_rejected,  // detail: RejectReason
+  fallback,        // detail: consecutive fallback cycles
+  overrun,         // detail: solve µs
+  slip,            // detail: cycles missed
+  infeasible_plan  // detail: 0
+};
+
+struct EventFrame {
+  std::uint32_t seq = 0;
+  Micros time_us = 0;
+  EventCode code = EventCode::mode_change;
+  Mode from = Mode::init;
+  Mode mode = Mode::init;
+  std::uint32_t detail = 0;
+};
+
+class TelemetrySink {
+ public:
+  // Never blocks. False when the frame was dropped; the loop counts it.
+  virtual bool publish(const StatusFrame& frame) = 0;
+  virtual bool publish(const EventFrame& frame) = 0;
+
+ protected:
+  ~TelemetrySink() = default;
+};
+
+constexpr const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::init: return "INIT";
+    case Mode::ready: return "READY";
+    case Mode::active: return "ACTIVE";
+    case Mode::degraded: return "DEGRADED";
+    case Mode::safe_stop: return "SAFE_STOP";
+  }
+  return "?";
+}
+
+constexpr const char* to_string(RejectReason r) {
+  switch (r) {
+    case RejectReason::read_failed: return "read_failed";
+    case RejectReason::agent_missing: return "agent_missing";
+    case RejectReason::not_valid: return "not_valid";
+    case RejectReason::wrong_dim: return "wrong_dim";
+    case RejectReason::non_finite: return "non_finite";
+    case RejectReason::out_of_range: return "out_of_range";
+    case RejectReason::stale: return "stale";
+    case RejectReason::count_: break;
+  }
+  return "?";
+}
+
+}  // namespace vigil::hal
