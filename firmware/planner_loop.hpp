@@ -44,6 +44,7 @@ class PlannerLoop {
   // INIT: takes the game and the configuration. Nothing is allocated here
   // or later; the object itself is the memory.
   InitError init(const Hal& hal, const Spec& spec, const LoopConfig& cfg) {
+    reset_state();
     hal_ = &hal;
     cfg_ = cfg;
     spec_ = spec;
@@ -74,7 +75,9 @@ class PlannerLoop {
       next_tick_us_ = t_c;
       event(hal::EventCode::slip, std::uint32_t(missed), t_c);
     }
-    if (counters_.cycles > 0) record_interval(counters_, start - last_start_us_, cfg_.replan_period_us);
+    if (counters_.cycles > 0 && !after_resync_)
+      record_interval(counters_, start - last_start_us_, cfg_.replan_period_us);
+    after_resync_ = false;
     last_start_us_ = start;
     ++counters_.cycles;
     cycle_us_ = t_c;
@@ -85,7 +88,7 @@ class PlannerLoop {
     const hal::Mode before = modes_.mode();
     const hal::Mode after = modes_.step(outcome);
     if (after != before) mode_changed(before, after, t_c);
-    if (outcome == CycleOutcome::no_plan && before != hal::Mode::safe_stop && plan_.valid) {
+    if (outcome == CycleOutcome::no_plan && after != hal::Mode::safe_stop && plan_.valid) {
       ++counters_.fallbacks;
       event(hal::EventCode::fallback, std::uint32_t(modes_.consecutive_fallbacks()), t_c);
     }
@@ -94,6 +97,7 @@ class PlannerLoop {
     next_cycle_us_ = t_c + cfg_.replan_period_us;
     if (resync_) {  // INIT's solve took as long as it took: start the cycle grid now
       resync_ = false;
+      after_resync_ = true;  // the interval to the next start is not a period
       next_cycle_us_ = next_tick_us_ = clock.now_us();
       return;
     }
@@ -118,6 +122,21 @@ class PlannerLoop {
       return loop->hal_->clock.now_us() >= loop->release_us_;
     }
   };
+
+  // Everything a previous run left behind; the workspace is refilled by
+  // INIT's solve.
+  void reset_state() {
+    plan_.valid = false;
+    ws_.has_solution = false;
+    counters_ = hal::LoopCounters{};
+    staged_ = staged_infeasible_ = ready_to_run_ = false;
+    ws_holds_guess_ = ws_guess_is_plan_ = resync_ = after_resync_ = false;
+    last_status_ = planner::SolveStatus::invalid_input;
+    last_solve_us_ = status_seq_ = event_seq_ = 0;
+    last_separation_m_ = Scalar(0);
+    min_separation_m_ = Scalar(1e30);
+    for (double& v : last_ego_) v = 0;
+  }
 
   CycleOutcome replan(hal::Micros t_c) {
     if (modes_.mode() == hal::Mode::safe_stop) return CycleOutcome::no_plan;
@@ -239,14 +258,14 @@ class PlannerLoop {
         plan_.take(ws_, staged_t0_us_, staged_infeasible_);
         staged_ = false;
       }
-      command(t);
-      record_command(counters_, now > t ? now - t : 0, cfg_.command_period_us);
+      if (command(t)) record_command(counters_, now > t ? now - t : 0, cfg_.command_period_us);
       next_tick_us_ += cfg_.command_period_us;
     }
   }
 
-  void command(hal::Micros t) {
-    if (modes_.mode() == hal::Mode::init) return;  // not in control yet
+  // False when nothing was written (INIT: not in control yet).
+  bool command(hal::Micros t) {
+    if (modes_.mode() == hal::Mode::init) return false;
     hal::VehicleStates in;
     typename P::State z;
     Measured measured;
@@ -276,6 +295,7 @@ class PlannerLoop {
                             cfg_.safe_stop_jerk_m_s3);
     c.stamp_us = t;
     hal_->actuator.write(c);
+    return true;
   }
 
   void update_separation(const typename P::State& x) {
@@ -347,7 +367,7 @@ class PlannerLoop {
   bool staged_ = false, staged_infeasible_ = false, ready_to_run_ = false;
   bool ws_holds_guess_ = false;    // ws_ has a finite strategy to warm-start from
   bool ws_guess_is_plan_ = false;  // ... and it is the executed plan's (times apply)
-  bool resync_ = false;
+  bool resync_ = false, after_resync_ = false;
   planner::SolveStatus last_status_ = planner::SolveStatus::invalid_input;
   std::uint32_t last_solve_us_ = 0;
   std::uint32_t status_seq_ = 0, event_seq_ = 0;

@@ -15,12 +15,22 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   const LaneError e = lane_error(ego_lane, x[0], x[1], x[2]);
   const double v = x[3], phi = x[4], a = x[5];
   const CarCommand steer = keep_lane_car(e, v, phi, a, v, g);
-  // Aim for -decel while moving; near standstill, bring a back to 0 so the
-  // car stops instead of reversing.
-  const double a_target = v > 0.3 ? -decel_max_m_s2 : (v > 0.0 ? -decel_max_m_s2 * v / 0.3 : 0.0);
+  // Brake at -decel until the speed left equals what is lost while the
+  // deceleration is released at the jerk limit (a^2 / 2 j_max), then release,
+  // so the car stops as a reaches 0 instead of reversing. The margin covers
+  // a few command periods of measurement latency.
+  const double release_margin_s = 0.05;
+  double jerk;
+  if (v <= 0.0)
+    jerk = clampd(-g.accel * a, jerk_max_m_s3);  // stopped: hold a at 0
+  else if (a < 0.0 && v <= a * a / (2.0 * jerk_max_m_s3) - a * release_margin_s)
+    jerk = jerk_max_m_s3;
+  else
+    jerk = clampd(g.accel * (-decel_max_m_s2 - a), jerk_max_m_s3);
+  const double a_target = v > 0.0 ? -decel_max_m_s2 : 0.0;
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;
-  c.jerk_m_s3 = clampd(g.accel * (a_target - a), jerk_max_m_s3);
+  c.jerk_m_s3 = jerk;
   c.steer_rad = phi;
   c.accel_m_s2 = a_target;
   c.safe_stop = true;

@@ -1,6 +1,23 @@
 # Every test runs from ctest (README: the test command). Unit tests check the
 # math piece by piece; solver tests run whole games.
-find_package(GTest REQUIRED)
+
+# Bare metal has no GoogleTest (no OS, no heap): its tests are images that
+# QEMU runs, in target/.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_subdirectory(target)
+  return()
+endif()
+
+if(CMAKE_CROSSCOMPILING)
+  # Debian's libgtest is built for the host: build the target's own from
+  # the sources libgtest-dev ships. It defines GTest::gtest and
+  # GTest::gtest_main like find_package(GTest) does on the host.
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # vigil_test(NAME src...): one GoogleTest executable, its cases registered
@@ -13,4 +30,14 @@ function(vigil_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Counting allocation hooks for the "no heap" tests (an object library, so
+# the replacements are always linked in).
+add_library(vigil_test_support OBJECT support/counting_allocator.cpp)
+target_include_directories(vigil_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vigil_test_support PRIVATE vigil_planner vigil_warnings)
+
 add_subdirectory(planner)
+add_subdirectory(firmware)
+if(NOT VIGIL_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(timing)
+endif()

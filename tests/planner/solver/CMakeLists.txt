@@ -6,6 +6,7 @@
 # run-time switch (the TU swaps the planner's EIGEN_NO_MALLOC for it).
 vigil_test(vigil-test-no-heap solver no_heap_test.cpp)
 target_compile_definitions(vigil-test-no-heap PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_link_libraries(vigil-test-no-heap PRIVATE vigil_test_support)
 
 # Bad input, divergence and deadlines: clear status, nothing non-finite out.
 vigil_test(vigil-test-bad-input solver bad_input_test.cpp)

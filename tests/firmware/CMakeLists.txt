@@ -1,0 +1,23 @@
+# The planner loop on the fake HAL (label "firmware").
+function(vigil_firmware_test name)
+  vigil_test(${name} firmware ${ARGN})
+  target_link_libraries(${name} PRIVATE vigil_firmware)
+endfunction()
+
+vigil_firmware_test(vigil-test-loop-modes loop_modes_test.cpp)
+
+# 1,000 cycles under counting allocation hooks: zero after INIT.
+vigil_firmware_test(vigil-test-loop-no-heap loop_no_heap_test.cpp)
+target_link_libraries(vigil-test-loop-no-heap PRIVATE vigil_test_support)
+
+# The firmware target itself, closed loop on the real clock: 6 s of the
+# oncoming game must end in control with the cars apart (exit 0). Under a
+# cross build ctest runs it through CMAKE_CROSSCOMPILING_EMULATOR.
+if(TARGET vigil-firmware-host)
+  add_test(NAME firmware-host-oncoming COMMAND vigil-firmware-host --cycles 60)
+  set_tests_properties(firmware-host-oncoming PROPERTIES LABELS "target" RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "result mode=ACTIVE .* overruns=0 .*fallbacks=0")
+  add_test(NAME firmware-host-bad-argument COMMAND vigil-firmware-host --cycles banana)
+  set_tests_properties(firmware-host-bad-argument PROPERTIES LABELS "target"
+    PASS_REGULAR_EXPRESSION "bad argument '--cycles'")
+endif()

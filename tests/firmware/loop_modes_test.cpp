@@ -1,0 +1,213 @@
+// The planner loop's modes, input rejection, fallback, safe stop and
+// counters, on the fake HAL (a hand-stepped clock) against the kinematic
+// plant. Each transition of INIT -> READY -> ACTIVE <-> DEGRADED -> SAFE_STOP.
+#include <gtest/gtest.h>
+
+#include "loop_rig.hpp"
+
+namespace vigil::test {
+namespace {
+
+using hal::Mode;
+using Rig = LoopRig<>;
+
+OncomingSpec benign() { return planner::scenario::oncoming<double, 150>(0); }
+
+TEST(PlannerLoop, InitSolvesOnceThenReadyThenActive) {
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  EXPECT_EQ(rig.loop().mode(), Mode::init);
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().mode(), Mode::ready);
+  EXPECT_EQ(rig.actuator.count, 0u);  // not in control during INIT
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().mode(), Mode::active);
+  EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::converged);
+  EXPECT_TRUE(rig.loop().plan().valid);  // released within the cycle
+  EXPECT_EQ(rig.events_of(hal::EventCode::mode_change), 2);
+  EXPECT_EQ(rig.telemetry.events.newest().mode, Mode::active);
+  EXPECT_EQ(rig.telemetry.events.newest().from, Mode::ready);
+}
+
+TEST(PlannerLoop, CommandsAtTheCommandRateAndWatchdogEveryCycle) {
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(6);
+  // INIT writes nothing; then 10 command ticks per 100 ms cycle.
+  EXPECT_EQ(rig.actuator.count, 50u);
+  EXPECT_EQ(rig.loop().counters().command_ticks, 50u);
+  EXPECT_EQ(rig.watchdog.kicks(), 6u);
+  EXPECT_EQ(rig.telemetry.status.total, 6u);
+  EXPECT_EQ(rig.telemetry.status.newest().seq, 5u);
+  EXPECT_EQ(rig.loop().counters().slips, 0u);
+  EXPECT_EQ(rig.loop().counters().overruns, 0u);
+}
+
+class RejectedInput : public ::testing::TestWithParam<std::pair<Fault, hal::RejectReason>> {};
+
+TEST_P(RejectedInput, IsCountedNeverSolvedAndFallsBackThenRecovers) {
+  const auto [fault, reason] = GetParam();
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  ASSERT_EQ(rig.loop().mode(), Mode::active);
+  const auto solves = rig.loop().counters().solves;
+  rig.states.fault = fault;
+  rig.cycles(1);
+  const hal::LoopCounters& c = rig.loop().counters();
+  EXPECT_EQ(c.solves, solves) << "a rejected input reached the solver";
+  EXPECT_EQ(c.rejected_inputs, 1u);
+  EXPECT_EQ(c.rejected_by_reason[int(reason)], 1u);
+  EXPECT_EQ(rig.loop().mode(), Mode::degraded);
+  EXPECT_EQ(c.fallbacks, 1u);
+  EXPECT_FALSE(rig.actuator.last.safe_stop);
+  EXPECT_TRUE(std::isfinite(rig.actuator.last.steer_rate_rad_s));
+  EXPECT_TRUE(std::isfinite(rig.actuator.last.jerk_m_s3));
+  rig.states.fault = Fault::none;
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().mode(), Mode::active);
+  EXPECT_EQ(rig.loop().counters().solves, solves + 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryReason, RejectedInput,
+    ::testing::Values(std::pair{Fault::nan_ego, hal::RejectReason::non_finite},
+                      std::pair{Fault::stale, hal::RejectReason::stale},
+                      std::pair{Fault::missing_agent, hal::RejectReason::agent_missing},
+                      std::pair{Fault::not_valid, hal::RejectReason::not_valid},
+                      std::pair{Fault::wrong_dim, hal::RejectReason::wrong_dim},
+                      std::pair{Fault::out_of_range, hal::RejectReason::out_of_range},
+                      std::pair{Fault::read_fails, hal::RejectReason::read_failed}));
+
+TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesInLane) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  rig.states.fault = Fault::nan_ego;
+  rig.cycles(cfg.max_fallback_cycles);
+  EXPECT_EQ(rig.loop().mode(), Mode::degraded);
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+  EXPECT_EQ(rig.loop().counters().fallbacks, unsigned(cfg.max_fallback_cycles));
+  rig.states.fault = Fault::none;  // SAFE_STOP is latched
+  const double v0 = rig.plant.state()(3);
+  rig.cycles(30);  // 3 s: from ~3 m/s at <= 3 m/s^2 with a 2 m/s^3 jerk limit
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+  EXPECT_GT(rig.actuator.safe_stop_count, 250u);
+  EXPECT_LE(rig.actuator.max_abs_jerk, cfg.safe_stop_jerk_m_s3 + 1e-12);
+  const auto& x = rig.plant.state();
+  EXPECT_GT(v0, 2.5);
+  EXPECT_LT(x(3), 0.05) << "not stopped";
+  EXPECT_GT(x(3), -0.05) << "reversing";
+  EXPECT_GE(x(5), -cfg.safe_stop_decel_m_s2 - 1e-6);
+  EXPECT_NEAR(x(0), 1.5, 0.5) << "left the lane";
+}
+
+TEST(PlannerLoop, ReadyWithoutAnyUsablePlanGoesToSafeStop) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(1);
+  ASSERT_EQ(rig.loop().mode(), Mode::ready);
+  rig.states.fault = Fault::stale;
+  rig.cycles(cfg.max_fallback_cycles);
+  EXPECT_EQ(rig.loop().mode(), Mode::ready);
+  EXPECT_EQ(rig.loop().counters().fallbacks, 0u);  // nothing to fall back on
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
+// An overloaded CPU: every clock read costs more than the solve budget, so
+// each solve meets its deadline before its first iteration. Nothing usable:
+// counted as overruns, and the previous plan keeps running.
+TEST(PlannerLoop, DeadlineWithoutAnIterateFallsBack) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  cfg.max_state_age_us = 10000000;  // the slow clock must not make inputs stale
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  ASSERT_EQ(rig.loop().mode(), Mode::active);
+  rig.clock.set_cost_per_read_us(cfg.solve_budget_us + 1000);
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::deadline);
+  EXPECT_EQ(rig.loop().last_stats().iterations, 0);
+  EXPECT_EQ(rig.loop().counters().overruns, 1u);
+  EXPECT_EQ(rig.loop().mode(), Mode::degraded);
+  EXPECT_EQ(rig.events_of(hal::EventCode::overrun), 1);
+  EXPECT_GE(rig.loop().counters().fallbacks, 1u);
+  rig.clock.set_cost_per_read_us(0);
+  rig.cycles(2);
+  EXPECT_EQ(rig.loop().mode(), Mode::active);
+}
+
+TEST(PlannerLoop, InfeasiblePlanIsExecutedAndFlagged) {
+  Rig rig;
+  OncomingSpec spec = benign();
+  spec.x0(1) = -1.0;  // the cars 3.6 m apart, inside the 5 m proximity bound
+  spec.x0(7) = 1.0;
+  ASSERT_EQ(rig.start(spec), Rig::Loop::InitError::none);
+  rig.cycles(2);
+  EXPECT_EQ(rig.loop().mode(), Mode::active);
+  EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::infeasible);
+  EXPECT_GE(rig.loop().counters().infeasible_plans, 1u);
+  EXPECT_TRUE(rig.loop().plan().infeasible);
+  EXPECT_GE(rig.events_of(hal::EventCode::infeasible_plan), 1);
+  EXPECT_GT(rig.actuator.count, 0u);
+}
+
+TEST(PlannerLoop, LateCyclesAreCountedAsSlips) {
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  rig.clock.advance_us(350000);  // the loop was held off for 3.5 periods
+  rig.cycles(1);
+  EXPECT_EQ(rig.loop().counters().slips, 3u);
+  EXPECT_EQ(rig.events_of(hal::EventCode::slip), 1);
+  EXPECT_GT(rig.loop().counters().jitter_us_max, 300000u);
+}
+
+TEST(PlannerLoop, TelemetryLinkDownIsCountedAndTheLoopRunsOn) {
+  Rig rig;
+  rig.telemetry.down = true;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(4);
+  EXPECT_EQ(rig.loop().mode(), Mode::active);
+  // 4 status frames and 2 mode changes refused.
+  EXPECT_EQ(rig.loop().counters().telemetry_drops, 6u);
+}
+
+TEST(PlannerLoop, PlanRunningOutOfHorizonGoesToSafeStop) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  cfg.max_fallback_cycles = 1000;  // only the horizon bounds the fallback
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  rig.states.fault = Fault::read_fails;
+  rig.cycles(140);
+  EXPECT_EQ(rig.loop().mode(), Mode::degraded);
+  rig.cycles(20);
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
+TEST(PlannerLoop, BadConfigurationIsRefused) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  cfg.command_period_us = 30000;  // not a divisor of 100 ms
+  EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
+  EXPECT_EQ(rig.loop().config_error(), firmware::ConfigError::command_not_divisor);
+  cfg = {};
+  cfg.replan_period_us = 150000;  // 1.5 planner steps
+  cfg.command_period_us = 10000;
+  EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
+  cfg = {};
+  cfg.solve_budget_us = 95000;  // leaves less than a command period
+  EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
+  EXPECT_EQ(rig.loop().config_error(), firmware::ConfigError::budget_too_long);
+  rig.cycles(3);  // a refused loop does nothing
+  EXPECT_EQ(rig.actuator.count, 0u);
+  EXPECT_EQ(rig.loop().counters().cycles, 0u);
+}
+
+}  // namespace
+}  // namespace vigil::test
