@@ -16,11 +16,13 @@ struct Measured {
 };
 
 // States follow the planner's layout: p_x, p_y, theta, v, then (bicycle6)
-// phi and a.
+// phi and a. Age counts from age_from_us (the instant the state is for: a
+// command tick's scheduled time, so a late-served tick judges its data as
+// of when it should have run); a stamp after now_us is never trusted.
 template <typename P>
 std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal::Micros now_us,
                                                const LoopConfig& cfg, typename P::State& x0,
-                                               Measured& measured) {
+                                               Measured& measured, hal::Micros age_from_us) {
   using Scalar = typename P::Scalar;
   using hal::RejectReason;
   if (in.count < P::N) return RejectReason::agent_missing;
@@ -44,7 +46,8 @@ std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal
     }
     if (!position_ok || !speed_ok || !steer_ok) return void(why = RejectReason::out_of_range);
     // A stamp from the future is as untrustworthy as an old one.
-    if (a.stamp_us > now_us || now_us - a.stamp_us > cfg.max_state_age_us)
+    if (a.stamp_us > now_us ||
+        (a.stamp_us < age_from_us && age_from_us - a.stamp_us > cfg.max_state_age_us))
       return void(why = RejectReason::stale);
     if (a.stamp_us < oldest) oldest = a.stamp_us;
     for (int s = 0; s < ni; ++s) x0(oi + s) = Scalar(a.x[s]);
@@ -52,6 +55,13 @@ std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal
   if (why) return why;
   measured.stamp_us = oldest;
   return std::nullopt;
+}
+
+template <typename P>
+std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal::Micros now_us,
+                                               const LoopConfig& cfg, typename P::State& x0,
+                                               Measured& measured) {
+  return to_game_state<P>(in, now_us, cfg, x0, measured, now_us);
 }
 
 }  // namespace vigil::firmware

@@ -270,7 +270,7 @@ class PlannerLoop {
     typename P::State z;
     Measured measured;
     const bool have_state = hal_->states.read(in) &&
-                            !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured);
+                            !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
     if (have_state)
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
     hal::Command c;

@@ -12,15 +12,19 @@ target_compile_definitions(vigil_planner INTERFACE EIGEN_NO_MALLOC EIGEN_MPL2_ON
 add_library(vigil_freestanding INTERFACE)
 target_compile_options(vigil_freestanding INTERFACE -fno-exceptions -fno-rtti)
 
-# sizeof(Workspace) per built-in scenario, printed on every build that
-# changes the planner, and written where the README table comes from.
-add_executable(vigil-workspace-sizes tools/workspace_sizes.cpp)
-target_link_libraries(vigil-workspace-sizes PRIVATE vigil_planner vigil_freestanding vigil_warnings)
-add_custom_command(TARGET vigil-workspace-sizes POST_BUILD
-  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-workspace-sizes>
-          ${CMAKE_BINARY_DIR}/workspace-sizes.txt
-  COMMENT "Workspace sizes (bytes)"
-  VERBATIM)
+# Not on bare metal: no file system for the table, and a program there
+# needs an image's start-up code and linker script (vigil_m7_image).
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  # sizeof(Workspace) per built-in scenario, printed on every build that
+  # changes the planner, and written where the README table comes from.
+  add_executable(vigil-workspace-sizes tools/workspace_sizes.cpp)
+  target_link_libraries(vigil-workspace-sizes PRIVATE vigil_planner vigil_freestanding vigil_warnings)
+  add_custom_command(TARGET vigil-workspace-sizes POST_BUILD
+    COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-workspace-sizes>
+            ${CMAKE_BINARY_DIR}/workspace-sizes.txt
+    COMMENT "Workspace sizes (bytes)"
+    VERBATIM)
+endif()
 
 if(VIGIL_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(tools)

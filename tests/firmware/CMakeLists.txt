@@ -17,6 +17,14 @@ if(TARGET vigil-firmware-host)
   add_test(NAME firmware-host-oncoming COMMAND vigil-firmware-host --cycles 60)
   set_tests_properties(firmware-host-oncoming PROPERTIES LABELS "target" RUN_SERIAL TRUE
     PASS_REGULAR_EXPRESSION "result mode=ACTIVE .* overruns=0 .*fallbacks=0")
+  # The reference the Cortex-M7 image is compared with (tests/target).
+  if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME firmware-host-reference
+    COMMAND sh -c "\"$0\" --cycles 60 --budget-ms 90 > \"$1\"; status=$?; cat \"$1\"; exit $status"
+            $<TARGET_FILE:vigil-firmware-host> ${CMAKE_BINARY_DIR}/firmware-host-reference.txt)
+  set_tests_properties(firmware-host-reference PROPERTIES LABELS "target" RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "result mode=ACTIVE .* overruns=0 .*fallbacks=0")
+  endif()
   add_test(NAME firmware-host-bad-argument COMMAND vigil-firmware-host --cycles banana)
   set_tests_properties(firmware-host-bad-argument PROPERTIES LABELS "target"
     PASS_REGULAR_EXPRESSION "bad argument '--cycles'")

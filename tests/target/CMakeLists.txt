@@ -1,0 +1,55 @@
+# Cortex-M7 images run under QEMU mps2-an500 (label "target"), and proofs
+# that the heap gates of vigil_m7_image catch a planted allocation.
+
+vigil_m7_image(vigil-m7-smoke smoke_main.cpp)
+target_link_libraries(vigil-m7-smoke PRIVATE vigil_planner)
+# The target name makes ctest prepend CMAKE_CROSSCOMPILING_EMULATOR.
+add_test(NAME vigil-m7-smoke COMMAND vigil-m7-smoke)
+
+set(nm_gate ${PROJECT_SOURCE_DIR}/toolchain/check-no-heap.sh ${CMAKE_NM})
+set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+
+# The nm gate passes a clean image...
+add_test(NAME vigil-m7-nm-gate-passes-smoke COMMAND ${nm_gate} $<TARGET_FILE:vigil-m7-smoke>)
+
+# ...and fails one that links malloc and operator new. ALLOW_HEAP drops
+# the --wrap and the build-time gate so the image can exist at all.
+vigil_m7_image(vigil-m7-planted-heap ALLOW_HEAP planted_heap_main.cpp)
+add_test(NAME vigil-m7-nm-gate-catches-malloc
+  COMMAND ${expect_failure} "^  malloc$" ${nm_gate} $<TARGET_FILE:vigil-m7-planted-heap>)
+add_test(NAME vigil-m7-nm-gate-catches-operator-new
+  COMMAND ${expect_failure} "^  _Znwj" ${nm_gate} $<TARGET_FILE:vigil-m7-planted-heap>)
+
+# The same source as a normal image: --wrap=malloc leaves __wrap_malloc
+# undefined, so it must not link. Never part of "all"; the test builds it.
+vigil_m7_image(vigil-m7-wrapped-heap planted_heap_main.cpp)
+set_target_properties(vigil-m7-wrapped-heap PROPERTIES EXCLUDE_FROM_ALL ON)
+add_test(NAME vigil-m7-wrap-makes-malloc-a-link-error
+  COMMAND ${expect_failure} "undefined reference to `__wrap_malloc'"
+          ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target vigil-m7-wrapped-heap)
+
+# A crash is a line naming the fault and exit code 99, not a hang; the
+# argument reaches main() through semihosting's command line.
+vigil_m7_image(vigil-m7-fault fault_main.cpp)
+add_test(NAME vigil-m7-stack-overflow-is-reported
+  COMMAND ${expect_failure} --status 99 "vigil: fault: MemManage.*\\(stack overflow\\)"
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-fault> overflow)
+add_test(NAME vigil-m7-undefined-instruction-is-reported
+  COMMAND ${expect_failure} --status 99 "vigil: fault: UsageFault .* pc=0x"
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-fault> undefined)
+
+set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
+  vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error
+  vigil-m7-stack-overflow-is-reported vigil-m7-undefined-instruction-is-reported
+  PROPERTIES LABELS target TIMEOUT 300)
+
+# The firmware image: the oncoming game closed loop for 60 cycles with a
+# 90 ms solve budget (warm solves take up to ~85 ms of virtual time here),
+# against the host build's run of the same configuration. Both run double
+# precision; their libm differ, so positions agree to 1e-3 m, not bitwise.
+set(VIGIL_HOST_REFERENCE ${PROJECT_SOURCE_DIR}/build/host-release/firmware-host-reference.txt
+    CACHE FILEPATH "Result of vigil-firmware-host --cycles 60 --budget-ms 90 (host-release tests write it)")
+add_test(NAME vigil-m7-firmware-matches-host
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.sh ${VIGIL_HOST_REFERENCE} 0.001
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-m7> 60 90)
+set_tests_properties(vigil-m7-firmware-matches-host PROPERTIES LABELS target TIMEOUT 300)
