@@ -13,7 +13,8 @@ target_link_libraries(vigil-test-loop-no-heap PRIVATE vigil_test_support)
 # The firmware target itself, closed loop on the real clock: 6 s of the
 # oncoming game must end in control with the cars apart (exit 0). Under a
 # cross build ctest runs it through CMAKE_CROSSCOMPILING_EMULATOR.
-if(TARGET vigil-firmware-host)
+# Real time: not under sanitizers, whose slowdown makes solves overrun.
+if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
   add_test(NAME firmware-host-oncoming COMMAND vigil-firmware-host --cycles 60)
   set_tests_properties(firmware-host-oncoming PROPERTIES LABELS "target" RUN_SERIAL TRUE
     PASS_REGULAR_EXPRESSION "result mode=ACTIVE .* overruns=0 .*fallbacks=0")
