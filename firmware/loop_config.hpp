@@ -18,6 +18,11 @@ struct LoopConfig {
   int max_fallback_cycles = 5;           // consecutive cycles without a usable plan before SAFE_STOP
   int max_iterations = 400;              // solver budget per cycle, besides the deadline
 
+  // Actuator limits on the commanded inputs (the planner's R keeps plans
+  // well inside them; an infeasible or unconverged one may not).
+  double max_steer_rate_rad_s = 1.0;
+  double max_jerk_m_s3 = 10.0;
+
   // Minimal-risk manoeuvre: brake in lane, bounded deceleration and jerk.
   double safe_stop_decel_m_s2 = 3.0;
   double safe_stop_jerk_m_s3 = 2.0;
@@ -43,7 +48,8 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
   if (c.solve_budget_us == 0 || c.solve_budget_us + c.command_period_us > c.replan_period_us)
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
-      !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0)
+      !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
+      !(c.max_jerk_m_s3 > 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }

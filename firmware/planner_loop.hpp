@@ -28,6 +28,10 @@ struct Hal {
   hal::ActuatorSink& actuator;
   hal::TelemetrySink& telemetry;
   hal::Watchdog& watchdog;
+  // Times the solves when given. A lockstep simulator's clock stands still
+  // while the loop computes; SIL passes a real clock here to report how
+  // long the solves took. Deadlines always follow `clock`.
+  const hal::Clock* stopwatch = nullptr;
 };
 
 template <typename Spec>
@@ -112,6 +116,7 @@ class PlannerLoop {
   const Spec& spec() const { return spec_; }
   Scalar min_separation_m() const { return min_separation_m_; }
   planner::SolveStatus last_status() const { return last_status_; }
+  std::uint32_t last_solve_us() const { return last_solve_us_; }
 
  private:
   struct Deadline {
@@ -137,6 +142,17 @@ class PlannerLoop {
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
   }
+
+  // The actuators' limits: a plan asking for more is clipped and counted.
+  double saturate(double v, double limit) {
+    if (v > limit || v < -limit) {
+      ++counters_.commands_saturated;
+      return v > 0 ? limit : -limit;
+    }
+    return v;
+  }
+
+  const hal::Clock& stopwatch() const { return hal_->stopwatch ? *hal_->stopwatch : hal_->clock; }
 
   CycleOutcome replan(hal::Micros t_c) {
     if (modes_.mode() == hal::Mode::safe_stop) return CycleOutcome::no_plan;
@@ -169,11 +185,11 @@ class PlannerLoop {
       warm = true;
     }
     const Scalar fallback_violation = plan_.valid ? fallback_violation_from(x0) : Scalar(0);
-    const hal::Micros t0 = hal_->clock.now_us();
+    const hal::Micros t0 = stopwatch().now_us();
     Deadline deadline{this};
     const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
                           : Solver::solve(spec_, ws_, opt_, deadline);
-    const hal::Micros solve_us = hal_->clock.now_us() - t0;
+    const hal::Micros solve_us = stopwatch().now_us() - t0;
     record_solve(counters_, solve_us);
     last_solve_us_ = clamp_us(solve_us);
     last_status_ = st.status;
@@ -201,9 +217,9 @@ class PlannerLoop {
   // is executed yet). Its result only seeds the first warm start; the world
   // is not under the planner's control until READY's first released plan.
   CycleOutcome bootstrap(hal::Micros t_c) {
-    const hal::Micros t0 = hal_->clock.now_us();
+    const hal::Micros t0 = stopwatch().now_us();
     const auto& st = Solver::solve(spec_, ws_, opt_);
-    last_solve_us_ = clamp_us(hal_->clock.now_us() - t0);
+    last_solve_us_ = clamp_us(stopwatch().now_us() - t0);
     last_status_ = st.status;
     if (!usable(st, false, Scalar(0))) return CycleOutcome::no_plan;
     ws_holds_guess_ = true;
@@ -231,8 +247,10 @@ class PlannerLoop {
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
     switch (st.status) {
       case S::converged:
-      case S::infeasible:
         return true;
+      case S::infeasible:
+        // Flagged and executed, but never in place of a plan that violates less.
+        return !warm || st.max_violation <= fallback_violation;
       case S::max_iterations:
       case S::deadline:
         return st.iterations >= 1 && (!warm || st.max_violation <= fallback_violation);
@@ -280,8 +298,8 @@ class PlannerLoop {
         // Without a trusted measurement the plan's own state stands in: the
         // feedback term vanishes and the feed-forward is applied.
         const typename P::Control u = feedback_law(plan_, t, step_us_, have_state ? z : x_ref, x_ref);
-        c.steer_rate_rad_s = double(u(0));
-        c.jerk_m_s3 = double(u(1));
+        c.steer_rate_rad_s = saturate(double(u(0)), cfg_.max_steer_rate_rad_s);
+        c.jerk_m_s3 = saturate(double(u(1)), cfg_.max_jerk_m_s3);
         c.steer_rad = double(x_ref(4));
         c.accel_m_s2 = double(x_ref(5));
       } else {

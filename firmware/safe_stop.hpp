@@ -1,7 +1,7 @@
 #pragma once
 // The minimal-risk manoeuvre: hold the lane, brake to a stop at no more than
 // decel_max with no more than jerk_max, then hold still.
-#include "firmware/lane_keeping.hpp"
+#include "planner/control/lane_keeping.hpp"
 #include "hal/actuator.hpp"
 
 namespace vigil::firmware {
@@ -10,11 +10,11 @@ template <typename Lane>
 hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double decel_max_m_s2,
                                double jerk_max_m_s3) {
   // x = (p_x, p_y, theta, v, phi, a)
-  LaneKeepingGains g;
+  planner::control::LaneKeepingGains g;
   g.max_jerk_m_s3 = jerk_max_m_s3;
-  const LaneError e = lane_error(ego_lane, x[0], x[1], x[2]);
+  const planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
   const double v = x[3], phi = x[4], a = x[5];
-  const CarCommand steer = keep_lane_car(e, v, phi, a, v, g);
+  const planner::control::CarCommand steer = planner::control::keep_lane_car(e, v, phi, a, v, g);
   // Brake at -decel until the speed left equals what is lost while the
   // deceleration is released at the jerk limit (a^2 / 2 j_max), then release,
   // so the car stops as a reaches 0 instead of reversing. The margin covers
@@ -22,11 +22,11 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   const double release_margin_s = 0.05;
   double jerk;
   if (v <= 0.0)
-    jerk = clampd(-g.accel * a, jerk_max_m_s3);  // stopped: hold a at 0
+    jerk = planner::control::clampd(-g.accel * a, jerk_max_m_s3);  // stopped: hold a at 0
   else if (a < 0.0 && v <= a * a / (2.0 * jerk_max_m_s3) - a * release_margin_s)
     jerk = jerk_max_m_s3;
   else
-    jerk = clampd(g.accel * (-decel_max_m_s2 - a), jerk_max_m_s3);
+    jerk = planner::control::clampd(g.accel * (-decel_max_m_s2 - a), jerk_max_m_s3);
   const double a_target = v > 0.0 ? -decel_max_m_s2 : 0.0;
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;

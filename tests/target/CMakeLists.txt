@@ -7,7 +7,7 @@ target_link_libraries(vigil-m7-smoke PRIVATE vigil_planner)
 add_test(NAME vigil-m7-smoke COMMAND vigil-m7-smoke)
 
 set(nm_gate ${PROJECT_SOURCE_DIR}/toolchain/check-no-heap.sh ${CMAKE_NM})
-set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
 
 # The nm gate passes a clean image...
 add_test(NAME vigil-m7-nm-gate-passes-smoke COMMAND ${nm_gate} $<TARGET_FILE:vigil-m7-smoke>)

@@ -1,13 +1,15 @@
 #pragma once
 // A plain lane-and-speed tracker in the planner's conventions (heading from
-// +y, positive steering turns right). It drives the built-in plant's other
-// agents and the ego's minimal-risk manoeuvre; it is not part of the game.
+// +y, positive steering turns right). Not part of the game: it drives the
+// simulated agents that are not the ego (firmware's plant, SIL behaviours)
+// and the ego's minimal-risk manoeuvre, all of which must agree on the
+// conventions the game uses.
 #include <algorithm>
 #include <cmath>
 
 #include "planner/costs/polyline.hpp"
 
-namespace vigil::firmware {
+namespace vigil::planner::control {
 
 struct LaneKeepingGains {
   double lateral_rad_per_m = 0.15;  // desired steer (or yaw rate) per m of offset
@@ -34,9 +36,9 @@ inline double wrap_pi(double a) {
 }
 
 template <typename Scalar, int MaxPoints>
-LaneError lane_error(const planner::Polyline<Scalar, MaxPoints>& lane, double px, double py,
+LaneError lane_error(const Polyline<Scalar, MaxPoints>& lane, double px, double py,
                      double theta) {
-  const auto np = planner::nearest_point(lane, Eigen::Matrix<Scalar, 2, 1>(Scalar(px), Scalar(py)));
+  const auto np = nearest_point(lane, Eigen::Matrix<Scalar, 2, 1>(Scalar(px), Scalar(py)));
   const double nx = double(np.normal(0)), ny = double(np.normal(1));
   const double lateral = nx * (px - double(np.q(0))) + ny * (py - double(np.q(1)));
   const double lane_heading = std::atan2(ny, -nx);  // tangent (n_y, -n_x), heading from +y
@@ -68,4 +70,4 @@ inline CarCommand keep_lane_walker(const LaneError& e, double v, double v_ref,
           clampd(g.speed * (v_ref - v), g.max_accel_m_s2)};
 }
 
-}  // namespace vigil::firmware
+}  // namespace vigil::planner::control
