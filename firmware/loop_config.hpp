@@ -17,6 +17,9 @@ struct LoopConfig {
   hal::Micros max_state_age_us = 50000;  // older measurements are rejected as stale
   int max_fallback_cycles = 5;           // consecutive cycles without a usable plan before SAFE_STOP
   int max_iterations = 400;              // solver budget per cycle, besides the deadline
+  // An infeasible plan replaces the executed one unless its max violation
+  // is worse by more than this (m, m/s, rad).
+  double infeasible_margin = 0.05;
 
   // Actuator limits on the commanded inputs (the planner's R keeps plans
   // well inside them; an infeasible or unconverged one may not).

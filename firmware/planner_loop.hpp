@@ -249,8 +249,9 @@ class PlannerLoop {
       case S::converged:
         return true;
       case S::infeasible:
-        // Flagged and executed, but never in place of a plan that violates less.
-        return !warm || st.max_violation <= fallback_violation;
+        // Flagged and executed, unless it violates the constraints clearly
+        // more than the plan already being executed (a solver gone astray).
+        return !warm || st.max_violation <= fallback_violation + cfg_.infeasible_margin;
       case S::max_iterations:
       case S::deadline:
         return st.iterations >= 1 && (!warm || st.max_violation <= fallback_violation);
