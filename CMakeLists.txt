@@ -27,6 +27,9 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(hal)
 add_subdirectory(firmware)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(sim_mujoco)  # skipped with a message when MuJoCo is absent
+endif()
 
 if(VIGIL_BUILD_TESTS)
   enable_testing()

@@ -135,7 +135,7 @@ class PlannerLoop {
     ws_.has_solution = false;
     counters_ = hal::LoopCounters{};
     staged_ = staged_infeasible_ = ready_to_run_ = false;
-    ws_holds_guess_ = ws_guess_is_plan_ = resync_ = after_resync_ = false;
+    ws_holds_guess_ = ws_guess_is_plan_ = resync_ = after_resync_ = cold_next_ = false;
     last_status_ = planner::SolveStatus::invalid_input;
     last_solve_us_ = status_seq_ = event_seq_ = 0;
     last_separation_m_ = Scalar(0);
@@ -185,6 +185,14 @@ class PlannerLoop {
       warm = true;
     }
     const Scalar fallback_violation = plan_.valid ? fallback_violation_from(x0) : Scalar(0);
+    // A warm start carries the last solve's multipliers and stiff penalties;
+    // after a measured state has pulled the game away from the plan they can
+    // trap the next solve (issue 2's notes). An unusable warm solve makes the
+    // next cycle start cold.
+    if (warm && cold_next_) {
+      warm = false;
+      ++counters_.cold_restarts;
+    }
     const hal::Micros t0 = stopwatch().now_us();
     Deadline deadline{this};
     const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
@@ -197,6 +205,7 @@ class PlannerLoop {
       ++counters_.overruns;
       event(hal::EventCode::overrun, clamp_us(solve_us), t_c);
     }
+    cold_next_ = warm && !usable(st, plan_.valid, fallback_violation);
     if (!usable(st, plan_.valid, fallback_violation)) {
       ws_holds_guess_ = false;
       return exhausted(t_c) ? CycleOutcome::plan_exhausted : CycleOutcome::no_plan;
@@ -387,6 +396,7 @@ class PlannerLoop {
   bool ws_holds_guess_ = false;    // ws_ has a finite strategy to warm-start from
   bool ws_guess_is_plan_ = false;  // ... and it is the executed plan's (times apply)
   bool resync_ = false, after_resync_ = false;
+  bool cold_next_ = false;  // the last warm solve did not converge
   planner::SolveStatus last_status_ = planner::SolveStatus::invalid_input;
   std::uint32_t last_solve_us_ = 0;
   std::uint32_t status_seq_ = 0, event_seq_ = 0;

@@ -13,6 +13,8 @@ packages=(
   crossbuild-essential-arm64
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-user qemu-system-arm
+  # software in the loop (issue 4): MuJoCo (its CMake package needs qhull)
+  libmujoco-dev libqhull-dev
 )
 
 missing=()

@@ -1,0 +1,113 @@
+#include "sim_mujoco/sil/behaviours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace vigil::sim {
+
+bool parse_behaviour(const std::string& text, Behaviour& out) {
+  static const std::pair<const char*, Behaviour> table[] = {{"cooperative", Behaviour::cooperative},
+                                                            {"distracted", Behaviour::distracted},
+                                                            {"aggressive", Behaviour::aggressive},
+                                                            {"replay", Behaviour::replay}};
+  for (const auto& [name, b] : table)
+    if (text == name) return out = b, true;
+  return false;
+}
+
+const char* to_string(Behaviour b) {
+  switch (b) {
+    case Behaviour::cooperative: return "cooperative";
+    case Behaviour::distracted: return "distracted";
+    case Behaviour::aggressive: return "aggressive";
+    case Behaviour::replay: return "replay";
+  }
+  return "?";
+}
+
+Lapse draw_lapse(std::uint64_t seed, int agent) {
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + std::uint64_t(agent) + 1);
+  std::uniform_real_distribution<double> start(1.0, 5.0), duration(1.5, 4.0), offset(1.0, 3.5);
+  Lapse l;
+  l.start_s = start(rng);
+  l.duration_s = duration(rng);
+  l.offset_m = offset(rng);
+  return l;
+}
+
+bool load_replay(const std::string& path, std::vector<ReplaySample>& out, std::string& error) {
+  std::ifstream in(path);
+  if (!in) return error = "cannot open replay file '" + path + "'", false;
+  std::string line;
+  int number = 0;
+  out.clear();
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || (number == 1 && line.find_first_of("0123456789-") != 0)) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    ReplaySample s{};
+    if (!(fields >> s.t_s >> s.x_m >> s.y_m >> s.v_m_s) || !std::isfinite(s.t_s + s.x_m + s.y_m + s.v_m_s)) {
+      error = path + ":" + std::to_string(number) + ": expected 't,x,y,v' (s, m, m, m/s)";
+      return false;
+    }
+    if (!out.empty() && !(s.t_s > out.back().t_s)) {
+      error = path + ":" + std::to_string(number) + ": time must increase";
+      return false;
+    }
+    out.push_back(s);
+  }
+  if (out.size() < 2) return error = path + ": a replay needs at least two samples", false;
+  return true;
+}
+
+AgentTargets AgentController::track_point(const AgentView& self, double px, double py,
+                                          double speed) const {
+  // Pure pursuit on a point: heading error to it sets the steering.
+  const double desired = std::atan2(px - self.x, py - self.y);  // heading from +y
+  const double err = planner::control::wrap_pi(desired - self.theta);
+  if (!self.is_car) return {planner::control::clampd(1.5 * err, 1.0), speed};
+  return {planner::control::clampd(1.0 * err, 0.5), speed};
+}
+
+AgentTargets AgentController::targets(double t_s, const AgentView& self, double ego_x,
+                                      double ego_y) const {
+  using planner::control::clampd;
+  planner::control::LaneError e = planner::control::lane_error(lane_, self.x, self.y, self.theta);
+  double speed = v_ref_;
+  switch (behaviour_) {
+    case Behaviour::aggressive:
+      // Heads for the ego for the whole run: worse than the game assumes.
+      return track_point(self, ego_x, ego_y, v_ref_);
+    case Behaviour::replay: {
+      const auto& r = *replay_;
+      auto it = std::lower_bound(r.begin(), r.end(), t_s + 1.0,
+                                 [](const ReplaySample& s, double t) { return s.t_s < t; });
+      const ReplaySample& target = it == r.end() ? r.back() : *it;  // a point 1 s ahead
+      auto now = std::lower_bound(r.begin(), r.end(), t_s,
+                                  [](const ReplaySample& s, double t) { return s.t_s < t; });
+      return track_point(self, target.x_m, target.y_m, now == r.end() ? 0.0 : now->v_m_s);
+    }
+    case Behaviour::distracted: {
+      const double into = t_s - lapse_.start_s;
+      if (into > 0 && into < lapse_.duration_s) {
+        // Drift toward the ego's side: shift the lane target by a smooth bump.
+        const double bump = std::sin(3.141592653589793 * into / lapse_.duration_s);
+        const double side_of_ego =
+            planner::control::lane_error(lane_, ego_x, ego_y, self.theta).lateral_m > 0 ? 1.0 : -1.0;
+        e.lateral_m -= side_of_ego * lapse_.offset_m * bump;
+      }
+      break;
+    }
+    case Behaviour::cooperative:
+      break;
+  }
+  if (!self.is_car)
+    return {clampd(0.3 * e.lateral_m - 1.5 * e.heading_rad, 1.0), speed};
+  return {clampd(0.12 * e.lateral_m - 0.8 * e.heading_rad, 0.5), speed};
+}
+
+}  // namespace vigil::sim

@@ -1,0 +1,60 @@
+#include "sim_mujoco/sil/sil_metrics.hpp"
+
+#include <algorithm>
+
+namespace vigil::sim {
+namespace {
+
+struct Box {
+  double cx, cy, fx, fy, hl, hw;  // centre, forward unit vector, half sizes
+};
+
+Box make_box(const double s[3], const Footprint& f) {
+  return {s[0], s[1], std::sin(s[2]), std::cos(s[2]), 0.5 * f.length_m, 0.5 * f.width_m};
+}
+
+// Half-extent of a box projected on axis (ax, ay).
+double extent(const Box& b, double ax, double ay) {
+  const double along = std::fabs(b.fx * ax + b.fy * ay), across = std::fabs(-b.fy * ax + b.fx * ay);
+  return b.hl * along + b.hw * across;
+}
+
+}  // namespace
+
+bool boxes_overlap(const double a[3], const double b[3], const Footprint& f) {
+  const Box A = make_box(a, f), B = make_box(b, f);
+  const double axes[4][2] = {{A.fx, A.fy}, {-A.fy, A.fx}, {B.fx, B.fy}, {-B.fy, B.fx}};
+  const double dx = B.cx - A.cx, dy = B.cy - A.cy;
+  for (const auto& ax : axes)
+    if (std::fabs(dx * ax[0] + dy * ax[1]) > extent(A, ax[0], ax[1]) + extent(B, ax[0], ax[1]))
+      return false;
+  return true;
+}
+
+double point_to_box_m(const double car[3], double px, double py, const Footprint& f) {
+  const Box b = make_box(car, f);
+  const double dx = px - b.cx, dy = py - b.cy;
+  const double along = std::fabs(dx * b.fx + dy * b.fy) - b.hl;
+  const double across = std::fabs(-dx * b.fy + dy * b.fx) - b.hw;
+  const double ox = std::max(along, 0.0), oy = std::max(across, 0.0);
+  return std::sqrt(ox * ox + oy * oy);
+}
+
+double arc_length_m(const planner::Polyline<double>& lane, double px, double py) {
+  double best_d2 = 1e300, best_s = 0, s0 = 0;
+  for (int k = 0; k + 1 < lane.count; ++k) {
+    const auto a = lane.points[k], b = lane.points[k + 1];
+    const double ex = b(0) - a(0), ey = b(1) - a(1), len2 = ex * ex + ey * ey;
+    double t = ((px - a(0)) * ex + (py - a(1)) * ey) / len2;
+    t = std::clamp(t, 0.0, 1.0);
+    const double qx = a(0) + t * ex - px, qy = a(1) + t * ey - py, d2 = qx * qx + qy * qy;
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best_s = s0 + t * std::sqrt(len2);
+    }
+    s0 += std::sqrt(len2);
+  }
+  return best_s;
+}
+
+}  // namespace vigil::sim

@@ -1,0 +1,35 @@
+#pragma once
+// What a SIL run is judged by, sampled at every physics step: contact
+// (footprints overlapping), separation, lane departures, comfort.
+#include <cmath>
+#include <vector>
+
+#include "planner/costs/polyline.hpp"
+
+namespace vigil::sim {
+
+struct Footprint {
+  double length_m = 4.6, width_m = 1.8;  // cars; pedestrians are a 0.3 m disc
+};
+
+// Oriented rectangles by separating axes; heading from +y.
+bool boxes_overlap(const double a[3], const double b[3], const Footprint& f);
+// Distance from a point to a car's rectangle (0 inside).
+double point_to_box_m(const double car[3], double px, double py, const Footprint& f);
+// Arc length of the nearest point on the polyline (m).
+double arc_length_m(const planner::Polyline<double>& lane, double px, double py);
+
+struct RunMetrics {
+  bool collision = false;
+  double collision_time_s = -1;
+  double min_separation_m = 1e30;  // centre to centre, ego to the nearest agent
+  double min_separation_time_s = 0;
+  int lane_departures = 0;  // entries of the ego beyond its lane bound
+  bool out_of_lane = false;
+  double max_lateral_offset_m = 0;
+  double peak_lateral_accel_m_s2 = 0;
+  double peak_jerk_m_s3 = 0;  // of the ego's commands
+  std::vector<double> separation_m;  // one per physics step
+};
+
+}  // namespace vigil::sim

@@ -1,0 +1,142 @@
+#include "sim_mujoco/sil/sil_options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+namespace vigil::sim {
+namespace {
+
+bool number(const char* text, double lo, double hi, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(out) && out >= lo && out <= hi;
+}
+
+bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<double>& out) {
+  out.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    double v = 0;
+    if (!number(item.c_str(), lo, hi, v)) return false;
+    out.push_back(v);
+  }
+  return !out.empty();
+}
+
+}  // namespace
+
+const char* sil_usage() {
+  return "usage: vigil-sil [--scenario oncoming|intersection] [--t-adv S] [--behavior "
+         "cooperative|distracted|aggressive|replay]\n"
+         "                [--seed N] [--duration S] [--telemetry] [--out DIR] [--replay FILE.csv]\n"
+         "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
+         "[--no-plots] [--quiet]\n"
+         "       vigil-sil --campaign [--t-adv-list 0,1,2.5,4] [--behaviors distracted,aggressive]\n"
+         "                [--seeds 20] [--duration S] [--jobs N] --out DIR\n"
+         "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
+         "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR.\n";
+}
+
+bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error, bool& help) {
+  help = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string flag = argv[a];
+    const bool has = a + 1 < argc;
+    const char* value = has ? argv[a + 1] : "";
+    auto need = [&](const char* what) {
+      error = has ? "bad value '" + std::string(value) + "' for " + flag + ": expected " + what
+                  : flag + " needs a value (" + what + ")";
+      return false;
+    };
+    double v = 0;
+    if (flag == "--help" || flag == "-h") {
+      help = true;
+      return true;
+    } else if (flag == "--telemetry") {
+      o.telemetry = true;
+      continue;
+    } else if (flag == "--campaign") {
+      o.campaign = true;
+      continue;
+    } else if (flag == "--no-plots") {
+      o.plots = false;
+      continue;
+    } else if (flag == "--quiet") {
+      o.quiet = true;
+      continue;
+    }
+    if (!has) return need("a value");
+    if (flag == "--scenario") {
+      if (std::strcmp(value, "oncoming") != 0 && std::strcmp(value, "intersection") != 0)
+        return need("oncoming or intersection");
+      o.scenario = value;
+    } else if (flag == "--t-adv") {
+      if (!number(value, 0, 15, v)) return need("seconds in [0, 15]");
+      o.t_adv_s = v;
+    } else if (flag == "--behavior" || flag == "--behaviour") {
+      if (!parse_behaviour(value, o.behaviour)) return need("cooperative, distracted, aggressive or replay");
+    } else if (flag == "--seed") {
+      if (!number(value, 0, 1e15, v) || v != std::floor(v)) return need("a whole number >= 0");
+      o.seed = std::uint64_t(v);
+      o.sensors.seed = o.seed;
+    } else if (flag == "--duration") {
+      if (!number(value, 0.1, 600, v)) return need("seconds in [0.1, 600]");
+      o.duration_s = v;
+    } else if (flag == "--out") {
+      o.out_dir = value;
+    } else if (flag == "--replay") {
+      o.replay_file = value;
+    } else if (flag == "--models") {
+      o.models_dir = value;
+    } else if (flag == "--noise-m") {
+      if (!number(value, 0, 10, v)) return need("metres in [0, 10]");
+      o.sensors.position_noise_m = v;
+      o.sensors.heading_noise_rad = v * 0.02;
+      o.sensors.speed_noise_m_s = v * 0.2;
+    } else if (flag == "--latency-s") {
+      if (!number(value, 0, 0.25, v)) return need("seconds in [0, 0.25]");
+      o.sensors.latency_s = v;
+    } else if (flag == "--dropout-rate") {
+      if (!number(value, 0, 1, v)) return need("a probability in [0, 1]");
+      o.sensors.dropout_rate = v;
+    } else if (flag == "--nan-window") {
+      std::vector<double> w;
+      if (!list_of_numbers(value, 0, 600, w) || w.size() != 2 || !(w[0] < w[1]))
+        return need("FROM,UNTIL seconds with FROM < UNTIL");
+      o.sensors.nan_from_s = w[0];
+      o.sensors.nan_until_s = w[1];
+    } else if (flag == "--t-adv-list") {
+      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv)) return need("comma-separated seconds in [0, 15]");
+    } else if (flag == "--behaviors" || flag == "--behaviours") {
+      o.campaign_behaviours.clear();
+      std::stringstream in(value);
+      std::string item;
+      while (std::getline(in, item, ',')) {
+        Behaviour b;
+        if (!parse_behaviour(item, b)) return need("comma-separated behaviours");
+        o.campaign_behaviours.push_back(b);
+      }
+      if (o.campaign_behaviours.empty()) return need("comma-separated behaviours");
+    } else if (flag == "--seeds") {
+      if (!number(value, 1, 10000, v) || v != std::floor(v)) return need("a whole number in [1, 10000]");
+      o.campaign_seeds = int(v);
+    } else if (flag == "--jobs") {
+      if (!number(value, 1, 256, v) || v != std::floor(v)) return need("a whole number in [1, 256]");
+      o.jobs = int(v);
+    } else {
+      error = "unknown argument '" + flag + "'";
+      return false;
+    }
+    ++a;
+  }
+  if (o.behaviour == Behaviour::replay && o.replay_file.empty() && !o.campaign) {
+    error = "--behavior replay needs --replay FILE.csv (lines t,x,y,v)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vigil::sim

@@ -1,0 +1,269 @@
+#include "sim_mujoco/sil/sil_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "firmware/planner_loop.hpp"
+#include "hal/posix/posix_clock.hpp"
+#include "hal/software_watchdog.hpp"
+#include "planner/scenarios/intersection.hpp"
+#include "planner/scenarios/oncoming.hpp"
+#include "sim_mujoco/sil/recording_telemetry.hpp"
+#include "sim_mujoco/sil/sil_metrics.hpp"
+#include "sim_mujoco/sil/sim_hal.hpp"
+
+namespace vigil::sim {
+namespace {
+
+using json = nlohmann::json;
+
+template <typename Spec>
+WorldSpec world_of(const Spec& spec) {
+  using P = typename Spec::P;
+  WorldSpec w;
+  planner::static_for<P::N>([&](auto I) {
+    constexpr int i = I, o = P::state_offset[i];
+    const std::string name = spec.names[i] ? spec.names[i] : ("agent" + std::to_string(i));
+    if constexpr (P::state_dim[i] == 6) {
+      CarSpec c;
+      c.name = name;
+      for (int s = 0; s < 6; ++s) c.x0[s] = double(spec.x0(o + s));
+      w.cars.push_back(c);
+    } else {
+      PedestrianSpec p;
+      p.name = name;
+      for (int s = 0; s < 4; ++s) p.x0[s] = double(spec.x0(o + s));
+      w.pedestrians.push_back(p);
+    }
+  });
+  for (int i = 0; i < P::N; ++i) {
+    Marking m;
+    for (int k = 0; k < spec.lanes[i].count; ++k)
+      m.points.push_back({double(spec.lanes[i].points[k](0)), double(spec.lanes[i].points[k](1))});
+    w.markings.push_back(m);
+  }
+  return w;
+}
+
+template <typename Spec>
+double speed_ref(const Spec& spec, int player) {
+  for (int t = 0; t < spec.num_terms; ++t)
+    if (spec.terms[t].kind == planner::TermKind::speed && spec.terms[t].player == player)
+      return double(spec.terms[t].ref);
+  return 0.0;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::size_t(std::lround(p * double(v.size() - 1)));
+  return v[std::min(i, v.size() - 1)];
+}
+
+template <typename Spec>
+int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
+        firmware::PlannerLoop<Spec>& loop) {
+  using P = typename Spec::P;
+  std::string error;
+  std::unique_ptr<World> world = World::build(world_of(spec), models_dir, error);
+  if (!world) {
+    std::fprintf(stderr, "vigil-sil: cannot build the MuJoCo world: %s\n", error.c_str());
+    return 2;
+  }
+  std::vector<ReplaySample> replay;
+  if (o.behaviour == Behaviour::replay && !load_replay(o.replay_file, replay, error)) {
+    std::fprintf(stderr, "vigil-sil: %s\n", error.c_str());
+    return 2;
+  }
+  std::vector<AgentController> controllers;
+  for (int i = 1; i < P::N; ++i) {
+    std::vector<planner::Polyline<double>> dummy;
+    planner::Polyline<double> lane;
+    lane.count = spec.lanes[i].count;
+    lane.half_width_m = double(spec.lanes[i].half_width_m);
+    for (int k = 0; k < lane.count; ++k) lane.points[k] = spec.lanes[i].points[k].template cast<double>();
+    controllers.emplace_back(o.behaviour, lane, speed_ref(spec, i), draw_lapse(o.seed, i),
+                             o.behaviour == Behaviour::replay ? &replay : nullptr);
+  }
+  SimDriver driver(*world, std::move(controllers));
+  LockstepClock clock(driver);
+  SimStates states(driver, o.sensors);
+  SimActuator actuator(driver);
+  const int cycles = int(std::lround(o.duration_s / double(spec.dt_s)));
+  RecordingTelemetry telemetry(std::size_t(cycles) + 8, 4096);
+  hal::SoftwareWatchdog watchdog(clock, 200000);
+  hal::posix::PosixClock stopwatch;
+  const firmware::Hal hal{clock, states, actuator, telemetry, watchdog, &stopwatch};
+
+  // Metrics at every physics step.
+  planner::Polyline<double> ego_lane;
+  ego_lane.count = spec.lanes[0].count;
+  ego_lane.half_width_m = double(spec.lanes[0].half_width_m);
+  for (int k = 0; k < ego_lane.count; ++k) ego_lane.points[k] = spec.lanes[0].points[k].template cast<double>();
+  RunMetrics m;
+  m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
+  const Footprint car;
+  driver.add_observer([&] {
+    double ego[6];
+    world->car_state(0, ego);
+    const double t_s = double(driver.time_us()) * 1e-6;
+    double sep = 1e30;
+    for (int a = 1; a < driver.agents(); ++a) {
+      double x[6];
+      int dim = 0;
+      driver.truth(a, x, dim);
+      sep = std::min(sep, std::hypot(x[0] - ego[0], x[1] - ego[1]));
+      const bool hit = dim == 6 ? boxes_overlap(ego, x, car) : point_to_box_m(ego, x[0], x[1], car) < 0.3;
+      if (hit && !m.collision) {
+        m.collision = true;
+        m.collision_time_s = t_s;
+      }
+    }
+    m.separation_m.push_back(sep);
+    if (sep < m.min_separation_m) {
+      m.min_separation_m = sep;
+      m.min_separation_time_s = t_s;
+    }
+    const double lateral = std::fabs(planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m);
+    m.max_lateral_offset_m = std::max(m.max_lateral_offset_m, lateral);
+    const bool out = lateral > ego_lane.half_width_m;
+    if (out && !m.out_of_lane) ++m.lane_departures;
+    m.out_of_lane = out;
+    m.peak_lateral_accel_m_s2 =
+        std::max(m.peak_lateral_accel_m_s2, std::fabs(ego[3] * ego[3] / 4.0 * std::tan(ego[4])));
+    m.peak_jerk_m_s3 = std::max(m.peak_jerk_m_s3, std::fabs(driver.last_command().jerk_m_s3));
+  });
+
+  if (loop.init(hal, spec, firmware::LoopConfig{}) != firmware::PlannerLoop<Spec>::InitError::none) {
+    std::fprintf(stderr, "vigil-sil: the loop refused its configuration: %s\n",
+                 firmware::to_string(loop.config_error()));
+    return 2;
+  }
+  std::filesystem::create_directories(o.out_dir);
+  std::ofstream log(o.out_dir + "/log.jsonl");
+  if (!log) {
+    std::fprintf(stderr, "vigil-sil: cannot write %s/log.jsonl\n", o.out_dir.c_str());
+    return 2;
+  }
+  double ego0[6];
+  world->car_state(0, ego0);
+  const double s_start = arc_length_m(ego_lane, ego0[0], ego0[1]);
+  std::vector<double> solve_ms;
+  const auto wall_start = std::chrono::steady_clock::now();
+  for (int c = 0; c < cycles; ++c) {
+    loop.run_cycle();
+    const auto& st = loop.last_stats();
+    solve_ms.push_back(loop.last_solve_us() * 1e-3);
+    json line;
+    line["t"] = double(clock.now_us()) * 1e-6;
+    json agents = json::array();
+    for (int a = 0; a < driver.agents(); ++a) {
+      double x[6];
+      int dim = 0;
+      driver.truth(a, x, dim);
+      agents.push_back(std::vector<double>(x, x + dim));
+    }
+    line["agents"] = agents;
+    const hal::Command& cmd = driver.last_command();
+    line["command"] = {cmd.steer_rate_rad_s, cmd.jerk_m_s3};
+    line["safe_stop"] = cmd.safe_stop;
+    line["mode"] = hal::to_string(loop.mode());
+    line["solve_ms"] = loop.last_solve_us() * 1e-3;
+    line["iterations"] = st.iterations;
+    line["status"] = planner::to_string(loop.last_status());
+    line["max_violation"] = double(st.max_violation);
+    line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
+    log << line.dump() << '\n';
+    if (!o.quiet && (c + 1) % 10 == 0) {
+      std::fprintf(stderr, "\rvigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s",
+                   double(clock.now_us()) * 1e-6, o.duration_s, hal::to_string(loop.mode()),
+                   m.min_separation_m, loop.last_solve_us() * 1e-3, m.collision ? " COLLISION" : "");
+      std::fflush(stderr);
+    }
+  }
+  if (!o.quiet) std::fprintf(stderr, "\n");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  double ego_end[6];
+  world->car_state(0, ego_end);
+  const hal::LoopCounters& k = loop.counters();
+  json summary;
+  summary["scenario"] = o.scenario;
+  summary["t_adv_s"] = o.t_adv_s;
+  summary["behavior"] = to_string(o.behaviour);
+  summary["seed"] = o.seed;
+  summary["duration_s"] = o.duration_s;
+  summary["collision"] = m.collision;
+  summary["collision_time_s"] = m.collision_time_s;
+  summary["min_separation_m"] = m.min_separation_m;
+  summary["min_separation_time_s"] = m.min_separation_time_s;
+  summary["lane_departures"] = m.lane_departures;
+  summary["max_lateral_offset_m"] = m.max_lateral_offset_m;
+  summary["progress_m"] = arc_length_m(ego_lane, ego_end[0], ego_end[1]) - s_start;
+  summary["peak_jerk_m_s3"] = m.peak_jerk_m_s3;
+  summary["peak_lateral_accel_m_s2"] = m.peak_lateral_accel_m_s2;
+  summary["solve_ms"] = {{"p50", percentile(solve_ms, 0.5)},
+                         {"p99", percentile(solve_ms, 0.99)},
+                         {"max", percentile(solve_ms, 1.0)}};
+  // Lockstep time stands still while the loop computes, so no solve meets
+  // its deadline in SIL; what a real-time target would have overrun shows here.
+  const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
+  summary["solves_over_budget"] =
+      std::count_if(solve_ms.begin(), solve_ms.end(), [&](double v) { return v > budget_ms; });
+  summary["cold_restarts"] = k.cold_restarts;
+  summary["commands_saturated"] = k.commands_saturated;
+  summary["overruns"] = k.overruns;
+  summary["fallbacks"] = k.fallbacks;
+  summary["rejected_inputs"] = k.rejected_inputs;
+  summary["infeasible_plans"] = k.infeasible_plans;
+  summary["final_mode"] = hal::to_string(loop.mode());
+  json lanes = json::array();
+  for (const Marking& mk : world_of(spec).markings) lanes.push_back(mk.points);
+  summary["lanes"] = lanes;
+  summary["lane_half_width_m"] = ego_lane.half_width_m;
+  json transitions = json::array();
+  for (const hal::EventFrame& e : telemetry.events())
+    if (e.code == hal::EventCode::mode_change)
+      transitions.push_back({{"t", double(e.time_us) * 1e-6}, {"from", hal::to_string(e.from)},
+                             {"to", hal::to_string(e.mode)}});
+  summary["mode_transitions"] = transitions;
+  summary["sensor_dropouts"] = states.dropouts();
+  summary["sensor_nan_reads"] = states.nan_reads();
+  summary["wall_time_s"] = wall_s;
+  summary["cycles"] = k.cycles;
+  std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << '\n';
+  if (!o.quiet)
+    std::printf("vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "
+                "%.1fx real time -> %s\n",
+                o.scenario.c_str(), to_string(o.behaviour), o.t_adv_s,
+                (unsigned long long)o.seed, m.collision ? "COLLISION" : "no collision",
+                m.min_separation_m, hal::to_string(loop.mode()), o.duration_s / wall_s,
+                o.out_dir.c_str());
+  return 0;
+}
+
+firmware::PlannerLoop<planner::scenario::OncomingSpec<double, 150>> g_oncoming;
+firmware::PlannerLoop<planner::scenario::IntersectionSpec<double, 150>> g_intersection;
+
+}  // namespace
+
+int run_sil(const SilOptions& o, const std::string& models_dir) {
+  if (o.telemetry) {
+    std::fprintf(stderr,
+                 "vigil-sil: --telemetry needs the Cyclone DDS link (issue 5), not built yet\n");
+    return 2;
+  }
+  const int steps = planner::steps_before(o.t_adv_s, 0.1);
+  if (o.scenario == "intersection")
+    return run(o, planner::scenario::intersection<double, 150>(steps), models_dir, g_intersection);
+  return run(o, planner::scenario::oncoming<double, 150>(steps), models_dir, g_oncoming);
+}
+
+}  // namespace vigil::sim

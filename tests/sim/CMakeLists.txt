@@ -1,0 +1,27 @@
+# The MuJoCo world (sim_mujoco/world), label "sim": models load, the car
+# behaves like the planner's bicycle6, runs repeat bit for bit, errors are
+# named, stepping allocates nothing. Host only (the parent adds this folder
+# when vigil_sim_world exists).
+function(vigil_sim_test name)
+  vigil_test(${name} sim ${ARGN})
+  target_link_libraries(${name} PRIVATE vigil_sim_world)
+endfunction()
+
+vigil_sim_test(vigil-test-sim-models models_load_test.cpp)
+vigil_sim_test(vigil-test-sim-car-tracking car_tracks_bicycle_test.cpp)
+vigil_sim_test(vigil-test-sim-pedestrian pedestrian_walks_unicycle_test.cpp)
+vigil_sim_test(vigil-test-sim-reset reset_repeats_test.cpp)
+vigil_sim_test(vigil-test-sim-load-errors load_errors_test.cpp)
+
+# 10,000 steps under the counting allocation hooks (tests/support).
+vigil_sim_test(vigil-test-sim-no-heap step_no_heap_test.cpp)
+target_link_libraries(vigil-test-sim-no-heap PRIVATE vigil_test_support)
+
+# Mean mj_step time of the oncoming world, printed; its bound is loose
+# (a 2-core machine runs ctest -j2). Real time: not under sanitizers.
+if(NOT VIGIL_SANITIZE)
+  vigil_sim_test(vigil-test-sim-step-time step_time_test.cpp)
+endif()
+
+# vigil-sil end to end.
+add_subdirectory(sil)

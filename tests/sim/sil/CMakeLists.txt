@@ -1,0 +1,72 @@
+# vigil-sil end to end (label "sim"): lockstep repeatability, cooperative
+# traffic, the distracted-driver finding, injected sensor faults, bad input.
+if(NOT TARGET vigil-sil)
+  return()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(sil $<TARGET_FILE:vigil-sil>)
+set(check "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sil.py")
+set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(quiet "--no-plots --quiet")
+
+# sil_test(NAME STEP...): shell steps (strings), joined by "&&": the first
+# failing step fails the test.
+function(sil_test name)
+  list(JOIN ARGN " && " script)
+  add_test(NAME ${name} COMMAND sh -c "${script}")
+  set_tests_properties(${name} PROPERTIES LABELS sim TIMEOUT 300)
+endfunction()
+
+# Same seed, noise, latency and dropouts: the same log, line for line.
+set(noisy "--behavior distracted --seed 7 --duration 8 --noise-m 0.05 --latency-s 0.02 --dropout-rate 0.02")
+sil_test(sil-lockstep-is-repeatable
+  "${sil} ${noisy} ${quiet} --out ${runs}/repeat-a"
+  "${sil} ${noisy} ${quiet} --out ${runs}/repeat-b"
+  "${check} same ${runs}/repeat-a ${runs}/repeat-b")
+
+# Cooperative oncoming traffic: no collision at any campaign T_adv.
+foreach(t 0 1 2.5 4)
+  sil_test(sil-cooperative-oncoming-tadv-${t}-no-collision
+    "${sil} --behavior cooperative --t-adv ${t} --duration 12 ${quiet} --out ${runs}/coop-${t}"
+    "${check} expect ${runs}/coop-${t} collision eq false"
+    "${check} finite ${runs}/coop-${t}")
+endforeach()
+
+# The distracted-driver finding as it stands (README, "SIL"): with seed 1
+# both T_adv = 0 and 2.5 s stay clear (>= 4.5 m): at 10 Hz replanning on
+# measured states the proximity constraint alone keeps the ego away; no
+# seed of 1-6 made T_adv = 0 come within 1 m.
+foreach(t 0 2.5)
+  sil_test(sil-distracted-seed1-tadv-${t}-keeps-clear
+    "${sil} --behavior distracted --seed 1 --t-adv ${t} --duration 15 ${quiet} --out ${runs}/distracted-${t}"
+    "${check} expect ${runs}/distracted-${t} collision eq false"
+    "${check} expect ${runs}/distracted-${t} min_separation_m ge 4.5")
+endforeach()
+
+# NaN states and dropouts injected in the sensors: rejected by the
+# firmware (counted), never executed, and the run ends in a sane mode.
+sil_test(sil-injected-faults-are-rejected
+  "${sil} --behavior cooperative --t-adv 0 --duration 10 --dropout-rate 0.05 --nan-window 3,3.5 ${quiet} --out ${runs}/faults"
+  "${check} expect ${runs}/faults sensor_nan_reads gt 0"
+  "${check} expect ${runs}/faults rejected_inputs gt 0"
+  "${check} expect ${runs}/faults collision eq false"
+  "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
+  "${check} finite ${runs}/faults")
+
+# Bad command lines and a missing model folder: exit code 2 and a message.
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
+             "--behavior replay|needs --replay FILE.csv"
+             "--t-adv 20|expected seconds in \\[0, 15\\]"
+             "--models /nonexistent|cannot build the MuJoCo world"
+             "--replay /nonexistent.csv --behavior replay|cannot open replay file")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 args)
+  list(GET parts 1 message)
+  string(MAKE_C_IDENTIFIER "${args}" id)
+  separate_arguments(arg_list UNIX_COMMAND "${args}")
+  add_test(NAME sil-rejects${id}
+    COMMAND ${expect_failure} --status 2 "${message}" ${sil} ${arg_list} --no-plots --quiet
+            --out ${runs}/bad)
+  set_tests_properties(sil-rejects${id} PROPERTIES LABELS sim)
+endforeach()

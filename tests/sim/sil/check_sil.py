@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Checks on vigil-sil output directories (tests/sim/sil).
+
+  check_sil.py same RUN_A RUN_B         logs identical except wall-clock solve times
+  check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
+                                        words, so a shell line needs no quoting)
+  check_sil.py finite RUN               every logged state and command is finite
+"""
+import json
+import math
+import sys
+
+
+def load_log(run):
+    rows = []
+    for line in open(f"{run}/log.jsonl"):
+        r = json.loads(line)
+        r.pop("solve_ms")  # wall clock: the only field allowed to differ
+        rows.append(r)
+    return rows
+
+
+def main(argv):
+    if len(argv) >= 4 and argv[1] == "same":
+        a, b = load_log(argv[2]), load_log(argv[3])
+        if len(a) != len(b):
+            sys.exit(f"logs differ in length: {len(a)} vs {len(b)}")
+        for i, (x, y) in enumerate(zip(a, b)):
+            if x != y:
+                sys.exit(f"logs differ at line {i + 1}:\n{x}\n{y}")
+        print(f"identical: {len(a)} lines")
+        return
+    if len(argv) == 6 and argv[1] == "expect":
+        s = json.load(open(f"{argv[2]}/summary.json"))
+        key, op, want = argv[3], argv[4], argv[5]
+        have = s
+        for part in key.split("."):
+            have = have[part]
+        if op == "in":
+            ok = str(have) in want.split(",")
+        else:
+            w = json.loads(want)
+            ok = {"eq": have == w, "ne": have != w, "le": have <= w, "ge": have >= w,
+                  "lt": have < w, "gt": have > w}[op]
+        print(f"{key} = {have} ({op} {want}: {'ok' if ok else 'FAILED'})")
+        if not ok:
+            sys.exit(1)
+        return
+    if len(argv) == 3 and argv[1] == "finite":
+        for i, r in enumerate(load_log(argv[2])):
+            values = [v for a in r["agents"] for v in a] + r["command"]
+            if not all(math.isfinite(v) for v in values):
+                sys.exit(f"non-finite value at line {i + 1}: {r}")
+        print("all finite")
+        return
+    sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
