@@ -107,7 +107,7 @@ AgentTargets AgentController::targets(double t_s, const AgentView& self, double 
   }
   if (!self.is_car)
     return {clampd(0.3 * e.lateral_m - 1.5 * e.heading_rad, 1.0), speed};
-  return {clampd(0.12 * e.lateral_m - 0.8 * e.heading_rad, 0.5), speed};
+  return {clampd(0.12 * e.lateral_m - 0.8 * e.heading_rad, 0.3), speed};
 }
 
 }  // namespace vigil::sim

@@ -10,7 +10,9 @@ struct Box {
 };
 
 Box make_box(const double s[3], const Footprint& f) {
-  return {s[0], s[1], std::sin(s[2]), std::cos(s[2]), 0.5 * f.length_m, 0.5 * f.width_m};
+  const double fx = std::sin(s[2]), fy = std::cos(s[2]);
+  return {s[0] + f.centre_ahead_m * fx, s[1] + f.centre_ahead_m * fy, fx, fy, 0.5 * f.length_m,
+          0.5 * f.width_m};
 }
 
 // Half-extent of a box projected on axis (ax, ay).

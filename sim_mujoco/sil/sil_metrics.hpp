@@ -10,9 +10,12 @@ namespace vigil::sim {
 
 struct Footprint {
   double length_m = 4.6, width_m = 1.8;  // cars; pedestrians are a 0.3 m disc
+  // A state's position is the rear-axle midpoint (the bicycle model's, and
+  // the MuJoCo chassis frame); the body box is centred this far ahead of it.
+  double centre_ahead_m = 2.0;
 };
 
-// Oriented rectangles by separating axes; heading from +y.
+// Oriented rectangles by separating axes; s = (p_x, p_y, heading from +y).
 bool boxes_overlap(const double a[3], const double b[3], const Footprint& f);
 // Distance from a point to a car's rectangle (0 inside).
 double point_to_box_m(const double car[3], double px, double py, const Footprint& f);
