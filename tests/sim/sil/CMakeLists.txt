@@ -17,6 +17,9 @@ function(sil_test name)
   set_tests_properties(${name} PROPERTIES LABELS sim TIMEOUT 300)
 endfunction()
 
+# Closed-loop runs take minutes under the sanitizers; like the planner's
+# whole-game tests they run only where VIGIL_LONG_TESTS is on (host-release).
+if(VIGIL_LONG_TESTS)
 # Same seed, noise, latency and dropouts: the same log, line for line.
 set(noisy "--behavior distracted --seed 7 --duration 8 --noise-m 0.05 --latency-s 0.02 --dropout-rate 0.02")
 sil_test(sil-lockstep-is-repeatable
@@ -59,6 +62,7 @@ sil_test(sil-injected-faults-are-rejected
   "${check} expect ${runs}/faults collision eq false"
   "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
   "${check} finite ${runs}/faults")
+endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
