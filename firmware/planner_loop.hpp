@@ -84,7 +84,6 @@ class PlannerLoop {
     after_resync_ = false;
     last_start_us_ = start;
     ++counters_.cycles;
-    cycle_us_ = t_c;
     release_us_ = t_c + cfg_.solve_budget_us;
 
     serve_ticks(t_c, false);  // the tick at t_c, with the plan being executed
@@ -205,8 +204,9 @@ class PlannerLoop {
       ++counters_.overruns;
       event(hal::EventCode::overrun, clamp_us(solve_us), t_c);
     }
-    cold_next_ = warm && !usable(st, plan_.valid, fallback_violation);
-    if (!usable(st, plan_.valid, fallback_violation)) {
+    const bool fresh = usable(st, plan_.valid, fallback_violation);
+    cold_next_ = warm && !fresh;
+    if (!fresh) {
       ws_holds_guess_ = false;
       return exhausted(t_c) ? CycleOutcome::plan_exhausted : CycleOutcome::no_plan;
     }
@@ -391,7 +391,7 @@ class PlannerLoop {
   hal::LoopCounters counters_{};
   hal::Micros step_us_ = 100000;
   hal::Micros next_cycle_us_ = 0, next_tick_us_ = 0, last_start_us_ = 0;
-  hal::Micros cycle_us_ = 0, release_us_ = 0, staged_t0_us_ = 0;
+  hal::Micros release_us_ = 0, staged_t0_us_ = 0;
   bool staged_ = false, staged_infeasible_ = false, ready_to_run_ = false;
   bool ws_holds_guess_ = false;    // ws_ has a finite strategy to warm-start from
   bool ws_guess_is_plan_ = false;  // ... and it is the executed plan's (times apply)

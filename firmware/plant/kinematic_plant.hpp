@@ -39,10 +39,7 @@ class KinematicPlant final : public hal::VehicleStateSource, public hal::Actuato
     ego_u_ = {0, 0};
     min_separation_m_ = 1e30;
     state_ = spec.x0;
-    for (int i = 0; i < P::N; ++i)
-      for (int t = 0; t < spec.num_terms; ++t)
-        if (spec.terms[t].kind == planner::TermKind::speed && spec.terms[t].player == i)
-          v_ref_[i] = double(spec.terms[t].ref);
+    for (int i = 0; i < P::N; ++i) v_ref_[i] = double(planner::speed_reference(spec, i));
   }
 
   bool read(hal::VehicleStates& out) override {

@@ -96,6 +96,15 @@ struct GameSpec {
   }
 };
 
+// The reference speed of a player's speed term (m/s), 0 when it has none.
+template <typename Spec>
+typename Spec::Scalar speed_reference(const Spec& spec, int player) {
+  for (int t = 0; t < spec.num_terms; ++t)
+    if (spec.terms[t].kind == TermKind::speed && spec.terms[t].player == player)
+      return spec.terms[t].ref;
+  return typename Spec::Scalar(0);
+}
+
 // Seconds to steps at the edge: a step k is adversarial when k dt < T (§4),
 // so the window [0, T) covers ceil(T / dt) steps. Returns -1 for T < 0.
 template <typename Scalar>

@@ -52,12 +52,14 @@ WorldSpec world_of(const Spec& spec) {
   return w;
 }
 
-template <typename Spec>
-double speed_ref(const Spec& spec, int player) {
-  for (int t = 0; t < spec.num_terms; ++t)
-    if (spec.terms[t].kind == planner::TermKind::speed && spec.terms[t].player == player)
-      return double(spec.terms[t].ref);
-  return 0.0;
+// The world runs in double whatever the planner's Scalar.
+template <typename Lane>
+planner::Polyline<double> in_double(const Lane& in) {
+  planner::Polyline<double> lane;
+  lane.count = in.count;
+  lane.half_width_m = double(in.half_width_m);
+  for (int k = 0; k < lane.count; ++k) lane.points[k] = in.points[k].template cast<double>();
+  return lane;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -84,12 +86,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   }
   std::vector<AgentController> controllers;
   for (int i = 1; i < P::N; ++i) {
-    std::vector<planner::Polyline<double>> dummy;
-    planner::Polyline<double> lane;
-    lane.count = spec.lanes[i].count;
-    lane.half_width_m = double(spec.lanes[i].half_width_m);
-    for (int k = 0; k < lane.count; ++k) lane.points[k] = spec.lanes[i].points[k].template cast<double>();
-    controllers.emplace_back(o.behaviour, lane, speed_ref(spec, i), draw_lapse(o.seed, i),
+    controllers.emplace_back(o.behaviour, in_double(spec.lanes[i]),
+                             double(planner::speed_reference(spec, i)), draw_lapse(o.seed, i),
                              o.behaviour == Behaviour::replay ? &replay : nullptr);
   }
   SimDriver driver(*world, std::move(controllers));
@@ -103,10 +101,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   const firmware::Hal hal{clock, states, actuator, telemetry, watchdog, &stopwatch};
 
   // Metrics at every physics step.
-  planner::Polyline<double> ego_lane;
-  ego_lane.count = spec.lanes[0].count;
-  ego_lane.half_width_m = double(spec.lanes[0].half_width_m);
-  for (int k = 0; k < ego_lane.count; ++k) ego_lane.points[k] = spec.lanes[0].points[k].template cast<double>();
+  const planner::Polyline<double> ego_lane = in_double(spec.lanes[0]);
   RunMetrics m;
   m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
   const Footprint car;
