@@ -20,6 +20,9 @@ struct LoopConfig {
   // An infeasible plan replaces the executed one unless its max violation
   // is worse by more than this (m, m/s, rad).
   double infeasible_margin = 0.05;
+  // An unconverged plan is refused when any player's lane, speed or steering
+  // row is violated by more than this (m, m/s, rad).
+  double conduct_tolerance = 0.05;
 
   // Actuator limits on the commanded inputs (the planner's R keeps plans
   // well inside them; an infeasible or unconverged one may not).
@@ -52,7 +55,7 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
       !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
-      !(c.max_jerk_m_s3 > 0))
+      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }

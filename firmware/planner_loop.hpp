@@ -3,6 +3,7 @@
 // validates, solves under a deadline, and reports; every command period it
 // applies the executed strategy u_k - P_k (x - x_k). All memory is inside
 // this object, which targets place in static storage.
+#include <algorithm>
 #include <cstdint>
 
 #include "firmware/active_plan.hpp"
@@ -225,13 +226,14 @@ class PlannerLoop {
   // INIT: one cold solve with the iteration budget only (start-up, nothing
   // is executed yet). Its result only seeds the first warm start; the world
   // is not under the planner's control until READY's first released plan.
+  // A guess that is not usable seeds nothing, and READY starts cold: INIT
+  // must not wait for a good guess while the vehicle may already be moving.
   CycleOutcome bootstrap(hal::Micros t_c) {
     const hal::Micros t0 = stopwatch().now_us();
     const auto& st = Solver::solve(spec_, ws_, opt_);
     last_solve_us_ = clamp_us(stopwatch().now_us() - t0);
     last_status_ = st.status;
-    if (!usable(st, false, Scalar(0))) return CycleOutcome::no_plan;
-    ws_holds_guess_ = true;
+    ws_holds_guess_ = usable(st, false, Scalar(0));
     ws_guess_is_plan_ = false;
     mode_changed(hal::Mode::init, modes_.initialised(), t_c);
     resync_ = true;
@@ -251,9 +253,28 @@ class PlannerLoop {
     return planner::max_violation(spec_, scratch_, 1, static_cast<Rows*>(nullptr)).max;
   }
 
+  // Lane, speed and steering rows are each player's own conduct; a plan
+  // that breaks them by more than the tolerance beyond where the measured
+  // state already is is not a motion anyone can drive (wheels past their
+  // stops, speeds past the limit): the solver went astray whatever its
+  // status says. Proximity rows are what an infeasible game gives up; the
+  // comparison with the executed plan judges those.
+  bool conduct_is_sane() const {
+    std::array<Scalar, Spec::kMaxRows> row_max{};
+    planner::max_violation(spec_, ws_.solution, 1, &row_max);
+    for (int r = 0; r < spec_.num_rows; ++r) {
+      const auto& row = spec_.rows[r];
+      if (row.kind == planner::RowKind::proximity) continue;
+      const Scalar at_x0 = planner::constraint_value(spec_, row, spec_.x0).value;
+      if (row_max[r] > std::max(Scalar(0), at_x0) + Scalar(cfg_.conduct_tolerance)) return false;
+    }
+    return true;
+  }
+
   bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) const {
     using S = planner::SolveStatus;
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
+    if (st.status != S::converged && !conduct_is_sane()) return false;
     switch (st.status) {
       case S::converged:
         return true;

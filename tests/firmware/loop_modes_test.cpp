@@ -147,12 +147,48 @@ TEST(PlannerLoop, InfeasiblePlanIsExecutedAndFlagged) {
   spec.x0(1) = -1.0;  // the cars 3.6 m apart, inside the 5 m proximity bound
   spec.x0(7) = 1.0;
   ASSERT_EQ(rig.start(spec), Rig::Loop::InitError::none);
-  rig.cycles(2);
-  EXPECT_EQ(rig.loop().mode(), Mode::active);
-  EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::infeasible);
+  // Some of the warm re-solves that follow break a conduct row and are
+  // refused (DEGRADED keeps the flagged plan); the loop stays in control.
+  rig.cycles(4);
+  EXPECT_TRUE(rig.loop().mode() == Mode::active || rig.loop().mode() == Mode::degraded);
   EXPECT_GE(rig.loop().counters().infeasible_plans, 1u);
   EXPECT_TRUE(rig.loop().plan().infeasible);
   EXPECT_GE(rig.events_of(hal::EventCode::infeasible_plan), 1);
+  EXPECT_GT(rig.actuator.count, 0u);
+}
+
+// One iteration from a car at 9.5 m/s still accelerating at 5 m/s^2: the
+// plan's speed overshoots the 10 m/s row by tens of m/s. Its status
+// (max_iterations, one iteration done) would pass; its conduct does not.
+TEST(PlannerLoop, UnconvergedPlanBreakingConductRowsIsRefused) {
+  Rig rig;
+  OncomingSpec spec = benign();
+  spec.x0(3) = 9.5;
+  spec.x0(5) = 5.0;
+  firmware::LoopConfig cfg;
+  cfg.max_iterations = 1;
+  ASSERT_EQ(rig.start(spec, cfg), Rig::Loop::InitError::none);
+  rig.cycles(1);  // INIT does not wait for a usable guess: the car may be moving
+  EXPECT_EQ(rig.loop().mode(), Mode::ready);
+  rig.cycles(3);
+  EXPECT_NE(rig.loop().last_status(), planner::SolveStatus::converged);
+  EXPECT_EQ(rig.loop().mode(), Mode::ready);
+  EXPECT_FALSE(rig.loop().plan().valid);
+  EXPECT_EQ(rig.loop().counters().infeasible_plans, 0u);
+  rig.cycles(cfg.max_fallback_cycles);
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
+// The same start with the full budget converges: the refusal above is the
+// conduct test, not the start state.
+TEST(PlannerLoop, SameStartWithFullBudgetIsExecuted) {
+  Rig rig;
+  OncomingSpec spec = benign();
+  spec.x0(3) = 9.5;
+  spec.x0(5) = 5.0;
+  ASSERT_EQ(rig.start(spec), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  EXPECT_TRUE(rig.loop().plan().valid);
   EXPECT_GT(rig.actuator.count, 0u);
 }
 

@@ -27,31 +27,31 @@ sil_test(sil-lockstep-is-repeatable
   "${sil} ${noisy} ${quiet} --out ${runs}/repeat-b"
   "${check} same ${runs}/repeat-a ${runs}/repeat-b")
 
-# Cooperative oncoming traffic: no collision at any campaign T_adv.
-# T_adv = 2.5 s FAILS today and is disabled, not weakened: the ego's body
-# hits the oncoming car at 3.5 s after a run of infeasible plans and
-# fallbacks (the solver's weak point, issue 2; README "SIL").
+# Cooperative oncoming traffic: no collision at any campaign T_adv. At
+# T_adv >= 2.5 s the solver finds no plan whose conduct rows hold (issue 2),
+# the firmware refuses them and brakes in lane (SAFE_STOP); the test holds
+# the outcome, the README says how it is reached.
 foreach(t 0 1 2.5 4)
   sil_test(sil-cooperative-oncoming-tadv-${t}-no-collision
     "${sil} --behavior cooperative --t-adv ${t} --duration 15 ${quiet} --out ${runs}/coop-${t}"
     "${check} expect ${runs}/coop-${t} collision eq false"
     "${check} finite ${runs}/coop-${t}")
 endforeach()
-set_tests_properties(sil-cooperative-oncoming-tadv-2.5-no-collision PROPERTIES DISABLED TRUE)
 
 # The distracted-driver finding (README, "SIL"). What the issue hoped for:
 # T_adv = 0 comes within 1 m while T_adv = 2.5 s keeps >= 2 m. What is true
-# today with seed 1: T_adv = 0 keeps >= 4.5 m (10 Hz replanning on measured
-# states and the proximity constraint suffice; no seed of 1-6 came within
-# 1 m), and T_adv = 2.5 s collides at 3.5 s for the reason above, so its
-# test is disabled until the solver holds there.
-foreach(t 0 2.5)
-  sil_test(sil-distracted-seed1-tadv-${t}-keeps-clear
-    "${sil} --behavior distracted --seed 1 --t-adv ${t} --duration 15 ${quiet} --out ${runs}/distracted-${t}"
-    "${check} expect ${runs}/distracted-${t} collision eq false"
-    "${check} expect ${runs}/distracted-${t} min_separation_m ge 4.5")
-endforeach()
-set_tests_properties(sil-distracted-seed1-tadv-2.5-keeps-clear PROPERTIES DISABLED TRUE)
+# with seed 1: T_adv = 0 keeps >= 4.5 m (10 Hz replanning on measured states
+# and the proximity constraint suffice; no seed of 1-6 came within 1 m), and
+# T_adv = 2.5 s keeps >= 2 m, but by stopping in lane (SAFE_STOP), not by a
+# defensive plan: the drifting car passes the stopped ego.
+sil_test(sil-distracted-seed1-tadv-0-keeps-clear
+  "${sil} --behavior distracted --seed 1 --t-adv 0 --duration 15 ${quiet} --out ${runs}/distracted-0"
+  "${check} expect ${runs}/distracted-0 collision eq false"
+  "${check} expect ${runs}/distracted-0 min_separation_m ge 4.5")
+sil_test(sil-distracted-seed1-tadv-2.5-keeps-2m
+  "${sil} --behavior distracted --seed 1 --t-adv 2.5 --duration 15 ${quiet} --out ${runs}/distracted-2.5"
+  "${check} expect ${runs}/distracted-2.5 collision eq false"
+  "${check} expect ${runs}/distracted-2.5 min_separation_m ge 2.0")
 
 # NaN states and dropouts injected in the sensors: rejected by the
 # firmware (counted), never executed, and the run ends in a sane mode.
