@@ -248,8 +248,15 @@ class IlqSolver {
         status = SolveStatus::diverged;
         break;
       }
+      // A row still violated with its penalty at the cap: the augmented
+      // Lagrangian has done all it can, so running out of iterations there
+      // is "infeasible" (nothing meeting the constraints was found), not
+      // "max_iterations" (which promises a plan that meets them).
+      bool capped = false;
+      for (int r = 0; r < spec.num_rows; ++r)
+        if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;
       if (inner == Inner::budget && st.iterations >= opt.max_iterations) {
-        status = SolveStatus::max_iterations;
+        status = capped ? SolveStatus::infeasible : SolveStatus::max_iterations;
         break;
       }
       if (inner == Inner::stalled) {
@@ -273,9 +280,6 @@ class IlqSolver {
       }
       tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));
       // At the cap, a row still violated cannot be pushed further.
-      bool capped = false;
-      for (int r = 0; r < spec.num_rows; ++r)
-        if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;
       if ((capped && inner != Inner::budget) || outer + 1 >= opt.max_outer_iterations) {
         status = SolveStatus::infeasible;
         break;
@@ -321,6 +325,10 @@ class IlqSolver {
     st.worst_step = v.step;
     if (status == SolveStatus::converged && v.max > opt.tol_constraint)
       status = SolveStatus::infeasible;
+    // The least-violating iterate may meet every constraint although the
+    // last one did not: a feasible plan in hand is not "infeasible".
+    if (status == SolveStatus::infeasible && v.max <= opt.tol_constraint)
+      status = SolveStatus::max_iterations;
     // A game that starts outside a constraint and whose plan has not come
     // back inside it has no feasible plan from this x_0 that we found.
     if (first_state_violates(spec, opt)) {

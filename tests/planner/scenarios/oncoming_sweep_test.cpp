@@ -4,13 +4,15 @@
 // out, as in the paper). At 5 s the imagined adversary reaches the ego's y
 // while still adversarial, and the lanes leave at most 4.0 - 1.0 = 3 m of
 // lateral gap, so the ego's proximity row cannot hold: "infeasible" is the
-// only honest answer. At 2.5 s the adversary, at v <= 10 m/s, cannot close
-// the 30 m gap before its window ends if the ego brakes, so a feasible plan
-// exists. Today the solver does not find it: as the proximity penalty grows,
-// the LQ feedback gains grow (to ~1e4), the rollout needs tiny steps, and the
-// solve ends "infeasible" or "max_iterations" (violation 0.62 m; which one
-// depends on round-off). Nor is 5 s reliably reported infeasible. Both are
-// kept as disabled tests that state the required result.
+// only honest answer, and the solver gives it (the violated row's penalty
+// reaches its cap). At 2.5 s the adversary, at v <= 10 m/s, cannot close
+// the 30 m gap before its window ends if the ego brakes, and afterwards its
+// own proximity cost makes it pass wide, so we believe a feasible
+// equilibrium exists (argued, not shown). The solver does not find one: as
+// the proximity penalty grows the LQ feedback gains grow (to ~1e4), the
+// iterate cycles between active sets, and the solve ends "infeasible"
+// (violation ~0.6 m). That point is kept as a disabled test that states the
+// required result.
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
 
@@ -39,7 +41,7 @@ TEST(OncomingSweep, DISABLED_TAdv2p5ConvergesFeasible) {
   vigil::test::expect_status(solve_at(2.5, ws), SolveStatus::converged);
 }
 
-TEST(OncomingSweep, DISABLED_TAdv5IsInfeasible) {
+TEST(OncomingSweep, TAdv5IsInfeasible) {
   static Solver::WS ws;
   vigil::test::expect_status(solve_at(5.0, ws), SolveStatus::infeasible);
 }
