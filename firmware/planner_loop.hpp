@@ -10,6 +10,7 @@
 #include "firmware/loop_config.hpp"
 #include "firmware/mode_machine.hpp"
 #include "firmware/perf_counters.hpp"
+#include "firmware/plan_frame.hpp"
 #include "firmware/safe_stop.hpp"
 #include "hal/actuator.hpp"
 #include "hal/clock.hpp"
@@ -96,6 +97,7 @@ class PlannerLoop {
       event(hal::EventCode::fallback, std::uint32_t(modes_.consecutive_fallbacks()), t_c);
     }
     publish_status(t_c);
+    publish_plan(t_c);
     hal_->watchdog.kick();
     next_cycle_us_ = t_c + cfg_.replan_period_us;
     if (resync_) {  // INIT's solve took as long as it took: start the cycle grid now
@@ -136,7 +138,7 @@ class PlannerLoop {
     staged_ = staged_infeasible_ = ready_to_run_ = false;
     ws_holds_guess_ = ws_guess_is_plan_ = resync_ = after_resync_ = cold_next_ = false;
     last_status_ = planner::SolveStatus::invalid_input;
-    last_solve_us_ = status_seq_ = event_seq_ = 0;
+    last_solve_us_ = status_seq_ = event_seq_ = plan_seq_ = states_seq_ = 0;
     last_separation_m_ = Scalar(0);
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
@@ -159,10 +161,12 @@ class PlannerLoop {
     typename P::State x0;
     Measured measured;
     std::optional<hal::RejectReason> why;
-    if (!hal_->states.read(in))
+    if (!hal_->states.read(in)) {
       why = hal::RejectReason::read_failed;
-    else
+    } else {
+      publish_states(in, t_c);
       why = to_game_state<P>(in, hal_->clock.now_us(), cfg_, x0, measured);
+    }
     if (why) {
       record_reject(counters_, *why);
       event(hal::EventCode::input_rejected, std::uint32_t(*why), t_c);
@@ -375,8 +379,28 @@ class PlannerLoop {
     f.players = P::N;
     for (int i = 0; i < P::N; ++i) f.cost[i] = double(ws_.stats.cost[i]);
     f.min_separation_m = double(last_separation_m_);
+    if (!hal_->telemetry.link_up()) ++counters_.telemetry_down_cycles;
     f.counters = counters_;
     if (!hal_->telemetry.publish(f)) ++counters_.telemetry_drops;
+  }
+
+  // This cycle's solve when it produced a plan, else the one executed.
+  void publish_plan(hal::Micros t) {
+    const bool fresh = staged_;
+    if (!fresh && !plan_.valid) return;
+    plan_frame_.seq = plan_seq_++;
+    plan_frame_.time_us = t;
+    plan_frame_.fresh = fresh;
+    plan_frame_.plan_t0_us = fresh ? staged_t0_us_ : plan_.t0_us;
+    fill_plan_frame(spec_, fresh ? ws_.solution : plan_.traj, step_us_, plan_frame_);
+    if (!hal_->telemetry.publish(plan_frame_)) ++counters_.telemetry_drops;
+  }
+
+  void publish_states(const hal::VehicleStates& in, hal::Micros t) {
+    states_frame_.seq = states_seq_++;
+    states_frame_.time_us = t;
+    states_frame_.states = in;
+    if (!hal_->telemetry.publish(states_frame_)) ++counters_.telemetry_drops;
   }
 
   const Hal* hal_ = nullptr;
@@ -399,7 +423,10 @@ class PlannerLoop {
   bool cold_next_ = false;  // the last warm solve did not converge
   planner::SolveStatus last_status_ = planner::SolveStatus::invalid_input;
   std::uint32_t last_solve_us_ = 0;
-  std::uint32_t status_seq_ = 0, event_seq_ = 0;
+  std::uint32_t status_seq_ = 0, event_seq_ = 0, plan_seq_ = 0, states_seq_ = 0;
+  // Members, not locals: a plan frame is 2 KiB, too much for an MCU's stack.
+  hal::TrajectoryFrame plan_frame_{};
+  hal::StatesFrame states_frame_{};
   double last_ego_[6] = {0, 0, 0, 0, 0, 0};
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);
 };

@@ -50,6 +50,7 @@ struct LoopCounters {
   std::uint32_t commands_saturated = 0;  // command inputs clipped to the actuator limits
   std::uint32_t telemetry_drops = 0;     // frames the sink refused
   std::uint32_t mode_transitions = 0;
+  std::uint32_t telemetry_down_cycles = 0;  // cycles whose status found the sink's link down
 };
 
 struct StatusFrame {
@@ -85,11 +86,47 @@ struct EventFrame {
   std::uint32_t detail = 0;
 };
 
+// Every agent's planned positions, downsampled to kPlanKnots knots spaced
+// knot_dt_us apart from the plan's x_0, and the adversarial windows.
+inline constexpr int kPlanKnots = 16;
+
+struct AgentPlan {
+  std::array<double, kPlanKnots> x_m{};
+  std::array<double, kPlanKnots> y_m{};
+  // Adversarial phase [begin, end) in s from the plan's x_0; empty when equal.
+  double adv_begin_s = 0;
+  double adv_end_s = 0;
+};
+
+struct TrajectoryFrame {
+  std::uint32_t seq = 0;
+  Micros time_us = 0;  // cycle start
+  Micros plan_t0_us = 0;  // when the plan's x_0 was measured (0: INIT's guess)
+  bool fresh = false;     // this cycle's solve; else the plan being executed
+  std::uint8_t players = 0;
+  std::uint8_t knots = 0;
+  std::uint32_t knot_dt_us = 0;
+  std::array<AgentPlan, kMaxAgents> agent{};
+};
+
+// What the loop read from its state source this cycle, before validation.
+struct StatesFrame {
+  std::uint32_t seq = 0;
+  Micros time_us = 0;  // cycle start
+  VehicleStates states{};
+};
+
 class TelemetrySink {
  public:
   // Never blocks. False when the frame was dropped; the loop counts it.
   virtual bool publish(const StatusFrame& frame) = 0;
   virtual bool publish(const EventFrame& frame) = 0;
+  // Sinks without a use for plans or measured states take them silently.
+  virtual bool publish(const TrajectoryFrame&) { return true; }
+  virtual bool publish(const StatesFrame&) { return true; }
+  // False while the link behind the sink cannot deliver anything (never
+  // started, or failed); the loop counts such cycles in its status.
+  virtual bool link_up() const { return true; }
 
  protected:
   ~TelemetrySink() = default;

@@ -1,6 +1,7 @@
 #pragma once
-// Keeps the last Capacity status frames and events (oldest overwritten);
-// refuse() makes every publish fail, as a link that is down.
+// Keeps the last Capacity status frames and events (oldest overwritten) and
+// the newest plan and measured states; `down` makes every publish fail, as
+// a link that is down.
 #include <array>
 
 #include "hal/telemetry.hpp"
@@ -30,8 +31,24 @@ class RingTelemetry final : public TelemetrySink {
     events.push(frame);
     return true;
   }
+  bool publish(const TrajectoryFrame& frame) override {
+    if (down) return false;
+    last_plan = frame;
+    ++plans;
+    return true;
+  }
+  bool publish(const StatesFrame& frame) override {
+    if (down) return false;
+    last_states = frame;
+    ++states;
+    return true;
+  }
+  bool link_up() const override { return !down; }
   LastN<StatusFrame, Capacity> status;
   LastN<EventFrame, Capacity> events;
+  TrajectoryFrame last_plan{};
+  StatesFrame last_states{};
+  unsigned plans = 0, states = 0;
   bool down = false;
 };
 

@@ -173,8 +173,30 @@ TEST(PlannerLoop, TelemetryLinkDownIsCountedAndTheLoopRunsOn) {
   ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
   rig.cycles(4);
   EXPECT_EQ(rig.loop().mode(), Mode::active);
-  // 4 status frames and 2 mode changes refused.
-  EXPECT_EQ(rig.loop().counters().telemetry_drops, 6u);
+  // Refused: 4 status frames, 2 mode changes, 4 measured-state frames and
+  // the plans of the 3 cycles after INIT.
+  EXPECT_EQ(rig.loop().counters().telemetry_drops, 13u);
+  EXPECT_EQ(rig.loop().counters().telemetry_down_cycles, 4u);
+}
+
+TEST(PlannerLoop, PublishesOnePlanAndOneStateFramePerCycle) {
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(5);
+  EXPECT_EQ(rig.telemetry.states, 5u);  // INIT's read included
+  EXPECT_EQ(rig.telemetry.plans, 4u);   // INIT's guess is not a plan
+  const hal::TrajectoryFrame& p = rig.telemetry.last_plan;
+  EXPECT_EQ(p.seq, 3u);
+  EXPECT_EQ(p.players, 2);
+  EXPECT_EQ(p.knots, 16);
+  EXPECT_EQ(p.knot_dt_us, 1000000u);  // every 10th of 150 steps of 0.1 s
+  EXPECT_EQ(p.time_us, rig.telemetry.status.newest().time_us);
+  // The first knot is the plan's x_0: the ego's measured position.
+  const hal::StatesFrame& m = rig.telemetry.last_states;
+  EXPECT_NEAR(p.agent[0].x_m[0], m.states.agent[0].x[0], 1e-9);
+  EXPECT_NEAR(p.agent[0].y_m[0], m.states.agent[0].x[1], 1e-9);
+  EXPECT_EQ(rig.loop().counters().telemetry_drops, 0u);
+  EXPECT_EQ(rig.loop().counters().telemetry_down_cycles, 0u);
 }
 
 TEST(PlannerLoop, PlanRunningOutOfHorizonGoesToSafeStop) {
