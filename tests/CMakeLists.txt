@@ -38,6 +38,7 @@ target_link_libraries(vigil_test_support PRIVATE vigil_planner vigil_warnings)
 
 add_subdirectory(planner)
 add_subdirectory(firmware)
+add_subdirectory(telemetry)
 if(TARGET vigil_sim_world)
   add_subdirectory(sim)
 endif()
