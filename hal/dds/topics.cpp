@@ -1,0 +1,61 @@
+#include "hal/dds/topics.hpp"
+
+#include <cstdlib>
+
+#include "vigil_telemetry.h"
+
+namespace vigil::hal::dds {
+namespace {
+
+// Depths: status at 10 Hz (100 Hz in the benchmark) leaves a subscriber
+// seconds to take a sample before a newer one replaces it.
+const TopicInfo kTopicInfo[kTopics] = {
+    {"vigil_planner_status", &vigil_telemetry_PlannerStatus_desc, true, 32, 1024},
+    {"vigil_event", &vigil_telemetry_Event_desc, true, 64, 1024},
+    {"vigil_planned_trajectory", &vigil_telemetry_PlannedTrajectory_desc, false, 1, 4},
+    {"vigil_vehicle_state", &vigil_telemetry_VehicleState_desc, false, 1, 4},
+};
+
+dds_qos_t* qos(Topic t, int depth) {
+  const TopicInfo& info = kTopicInfo[int(t)];
+  dds_qos_t* q = dds_create_qos();
+  if (info.reliable) {
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  } else {
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  }
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  return q;
+}
+
+}  // namespace
+
+const TopicInfo& topic_info(Topic t) { return kTopicInfo[int(t)]; }
+dds_qos_t* writer_qos(Topic t) { return qos(t, kTopicInfo[int(t)].writer_depth); }
+dds_qos_t* reader_qos(Topic t) { return qos(t, kTopicInfo[int(t)].reader_depth); }
+
+bool resolve_domain(long flag_value, std::uint32_t& domain, const char*& error) {
+  error = nullptr;
+  long d = flag_value;
+  if (d < 0) {
+    const char* env = std::getenv("VIGIL_DDS_DOMAIN");
+    if (!env || !*env) {
+      domain = DDS_DOMAIN_DEFAULT;
+      return true;
+    }
+    char* end = nullptr;
+    d = std::strtol(env, &end, 10);
+    // Ids DDS cannot use (beyond 232 the default ports overflow) are left
+    // for DDS to refuse: the link then reports itself down.
+    if (*end != '\0' || d < 0 || d >= long(DDS_DOMAIN_DEFAULT)) {
+      error = "VIGIL_DDS_DOMAIN is not a domain id";
+      return false;
+    }
+  }
+  domain = std::uint32_t(d);
+  return true;
+}
+
+}  // namespace vigil::hal::dds
