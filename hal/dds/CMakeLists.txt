@@ -13,7 +13,7 @@ enable_language(C)
 idlc_generate(TARGET vigil_dds_idl FILES vigil_telemetry.idl DEFAULT_EXTENSIBILITY final)
 
 find_package(Threads REQUIRED)
-add_library(vigil_dds STATIC dds_telemetry.cpp messages.cpp topics.cpp)
+add_library(vigil_dds STATIC dds_telemetry.cpp messages.cpp telemetry_subscriber.cpp topics.cpp)
 add_library(vigil::dds ALIAS vigil_dds)
 target_link_libraries(vigil_dds PUBLIC vigil_hal CycloneDDS::ddsc Threads::Threads
                                 PRIVATE vigil_dds_idl vigil_warnings)

@@ -1,6 +1,8 @@
 // Counting replacements of every allocation entry point of the process.
 // Linked into a test executable, they see all heap use; counting is armed
-// only inside a NoHeapRegion.
+// only inside a NoHeapRegion, and only on the thread that opened it: the
+// loop's thread, not a DDS writer thread beside it, whose allocations are
+// allowed.
 #include "support/counting_allocator.hpp"
 
 #include <cstdlib>
@@ -10,7 +12,7 @@ using vigil::test::g_armed;
 using vigil::test::g_count;
 
 namespace vigil::test {
-bool g_armed = false;
+thread_local bool g_armed = false;
 AllocationCounts g_count;
 void* volatile g_sink = nullptr;
 }  // namespace vigil::test

@@ -23,12 +23,14 @@ inline constexpr bool kCountsMalloc = false;
 inline constexpr bool kCountsMalloc = true;
 #endif
 
-extern bool g_armed;
+// Armed on this thread only (initial-exec TLS of the executable: reading it
+// inside malloc allocates nothing).
+extern thread_local bool g_armed;
 extern AllocationCounts g_count;
 extern void* volatile g_sink;  // keeps deliberate allocations from being elided
 
-// Arms the counters, and Eigen's run-time switch when the TU has it, for
-// the lifetime of the object.
+// Arms the counters on the calling thread, and Eigen's run-time switch when
+// the TU has it, for the lifetime of the object.
 struct NoHeapRegion {
   NoHeapRegion() {
     g_count = AllocationCounts{};

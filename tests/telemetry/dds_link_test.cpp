@@ -1,0 +1,95 @@
+// The DDS sink and a subscriber in one process, over the loopback
+// configuration: what is published arrives in order and complete, a late
+// subscriber gets the newest status, a domain DDS refuses leaves the link
+// down without stopping anything.
+#include <gtest/gtest.h>
+
+#include "dds_rig.hpp"
+
+namespace vigil::test {
+namespace {
+
+hal::StatusFrame status(std::uint32_t seq) {
+  hal::StatusFrame f;
+  f.seq = seq;
+  f.time_us = 100000ull * seq;
+  f.mode = hal::Mode::active;
+  f.solve_us = 1000 + seq;
+  f.counters.cycles = seq + 1;
+  return f;
+}
+
+TEST(DdsLink, EveryStatusAndEventArrivesInOrder) {
+  hal::dds::DdsTelemetry pub;
+  hal::dds::TelemetrySubscriber sub;
+  std::string error;
+  ASSERT_TRUE(sub.start(test_domain(), error)) << error;
+  ASSERT_TRUE(pub.start(test_domain(), error)) << error;
+  ASSERT_TRUE(wait_matched(pub, sub));
+  constexpr std::uint32_t kStatus = 100, kEvents = 20;  // within the rings
+  for (std::uint32_t s = 0; s < kStatus; ++s) ASSERT_TRUE(pub.publish(status(s)));
+  for (std::uint32_t e = 0; e < kEvents; ++e) {
+    hal::EventFrame ev;
+    ev.seq = e;
+    ev.code = hal::EventCode::input_rejected;
+    ev.detail = e % 7;
+    ASSERT_TRUE(pub.publish(ev));
+  }
+  ASSERT_TRUE(pub.publish(hal::TrajectoryFrame{}));
+  Received got;
+  ASSERT_TRUE(poll_until(sub, got, 10, [&] {
+    return got.status.size() >= kStatus && got.events.size() >= kEvents;
+  })) << got.status.size() << " status, " << got.events.size() << " events";
+  ASSERT_EQ(got.status.size(), kStatus);
+  for (std::uint32_t s = 0; s < kStatus; ++s) {
+    EXPECT_EQ(got.status[s].seq, s);
+    EXPECT_EQ(got.status[s].solve_us, 1000 + s);
+    EXPECT_EQ(got.status[s].counters.cycles, s + 1);
+    EXPECT_EQ(got.status[s].mode, vigil_telemetry_MODE_ACTIVE);
+  }
+  ASSERT_EQ(got.events.size(), kEvents);
+  for (std::uint32_t e = 0; e < kEvents; ++e) {
+    EXPECT_EQ(got.events[e].seq, e);
+    EXPECT_EQ(got.events[e].code, vigil_telemetry_EVENT_INPUT_REJECTED);
+    EXPECT_EQ(got.events[e].detail, e % 7);
+  }
+  EXPECT_EQ(pub.status_written(), kStatus);
+  EXPECT_EQ(pub.write_errors(), 0u);
+}
+
+TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
+  hal::dds::DdsTelemetry pub;
+  std::string error;
+  ASSERT_TRUE(pub.start(test_domain(), error)) << error;
+  constexpr std::uint32_t kStatus = 50;
+  for (std::uint32_t s = 0; s < kStatus; ++s) ASSERT_TRUE(pub.publish(status(s)));
+  while (pub.status_written() < kStatus) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Only now does anyone subscribe.
+  hal::dds::TelemetrySubscriber sub;
+  ASSERT_TRUE(sub.start(test_domain(), error)) << error;
+  Received got;
+  ASSERT_TRUE(poll_until(sub, got, 10, [&] {
+    return !got.status.empty() && got.status.back().seq == kStatus - 1;
+  })) << "received " << got.status.size();
+  // Transient-local keeps at most the writer's last `writer_depth` samples
+  // (a reader in the same process is handed the newest one only); what
+  // arrives is the newest, in order.
+  const auto depth = std::size_t(hal::dds::topic_info(hal::dds::Topic::status).writer_depth);
+  EXPECT_LE(got.status.size(), depth);
+  for (std::size_t i = 1; i < got.status.size(); ++i)
+    EXPECT_EQ(got.status[i].seq, got.status[i - 1].seq + 1);
+  EXPECT_EQ(got.status.back().solve_us, 1000 + kStatus - 1);
+}
+
+TEST(DdsLink, DomainDdsRefusesLeavesTheLinkDownAndPublishRefuses) {
+  hal::dds::DdsTelemetry pub;
+  std::string error;
+  EXPECT_FALSE(pub.start(300, error));  // beyond the ports of the default mapping
+  EXPECT_NE(error.find("cannot join DDS domain"), std::string::npos) << error;
+  EXPECT_FALSE(pub.link_up());
+  EXPECT_FALSE(pub.publish(status(0)));
+  EXPECT_FALSE(pub.publish(hal::EventFrame{}));
+}
+
+}  // namespace
+}  // namespace vigil::test
