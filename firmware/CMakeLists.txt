@@ -12,5 +12,5 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
 else()
   add_executable(vigil-firmware-host targets/host_main.cpp)
   target_link_libraries(vigil-firmware-host PRIVATE vigil_firmware vigil_hal_posix vigil_freestanding
-                                                    vigil_warnings)
+                                                    vigil_telemetry_link vigil_warnings)
 endif()

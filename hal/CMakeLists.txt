@@ -12,11 +12,5 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(baremetal)
 else()
   add_subdirectory(posix)
-  # The DDS link needs Cyclone DDS for the target; Debian ships it for the
-  # host only, so cross builds leave it out.
-  if(CMAKE_CROSSCOMPILING)
-    message(STATUS "Cross build: the Cyclone DDS telemetry link is host-only, not built")
-  else()
-    add_subdirectory(dds)
-  endif()
+  add_subdirectory(dds)  # the link itself only on the host, with Cyclone DDS
 endif()

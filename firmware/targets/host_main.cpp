@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "firmware/targets/oncoming_run.hpp"
-#include "hal/null_telemetry.hpp"
+#include "hal/dds/telemetry_link.hpp"
 #include "hal/posix/posix_clock.hpp"
 #include "hal/posix/stdout_console.hpp"
 #include "hal/software_watchdog.hpp"
@@ -18,7 +18,9 @@ vigil::firmware::OncomingRun<double, 150> g_run;  // all loop memory, static
 void usage() {
   std::fprintf(stderr,
                "usage: vigil-firmware-host [--cycles N] [--t-adv SECONDS] [--budget-ms MS]\n"
-               "  runs the oncoming game closed-loop at 10 Hz replanning, 100 Hz commands\n");
+               "                           [--telemetry [--domain N]]\n"
+               "  runs the oncoming game closed-loop at 10 Hz replanning, 100 Hz commands;\n"
+               "  --telemetry publishes status, events, plans and states over DDS\n");
 }
 
 bool parse_number(const char* text, double lo, double hi, double& out) {
@@ -32,10 +34,19 @@ bool parse_number(const char* text, double lo, double hi, double& out) {
 int main(int argc, char** argv) {
   vigil::firmware::RunOptions opt;
   vigil::firmware::LoopConfig cfg;
+  bool telemetry = false;
+  long domain = -1;
   for (int a = 1; a < argc; ++a) {
     double v = 0;
     const bool has_value = a + 1 < argc;
-    if (std::strcmp(argv[a], "--cycles") == 0 && has_value && parse_number(argv[a + 1], 1, 1e6, v)) {
+    if (std::strcmp(argv[a], "--telemetry") == 0) {
+      telemetry = true;
+      continue;
+    }
+    if (std::strcmp(argv[a], "--domain") == 0 && has_value && parse_number(argv[a + 1], 0, 4e9, v) &&
+        v == double(long(v))) {
+      domain = long(v);
+    } else if (std::strcmp(argv[a], "--cycles") == 0 && has_value && parse_number(argv[a + 1], 1, 1e6, v)) {
       opt.cycles = int(v);
     } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value &&
                parse_number(argv[a + 1], 0, 15, v)) {
@@ -53,9 +64,11 @@ int main(int argc, char** argv) {
   }
   vigil::hal::posix::PosixClock clock;
   vigil::hal::SoftwareWatchdog watchdog(clock, 2 * cfg.replan_period_us);
-  vigil::hal::NullTelemetry telemetry;
+  vigil::hal::dds::TelemetryLink link;
+  if (telemetry && !link.open("vigil-firmware-host", domain)) return 2;
   vigil::hal::posix::StdoutConsole console;
-  const int code = g_run.run(clock, watchdog, telemetry, console, opt, cfg);
+  const int code = g_run.run(clock, watchdog, link.sink(), console, opt, cfg);
+  link.close(g_run.loop().counters());
   std::printf("watchdog kicks=%u longest_gap_ms=%.1f expiries=%u\n", watchdog.kicks(),
               double(watchdog.longest_gap_us()) * 1e-3, watchdog.expiries());
   return code;

@@ -1,9 +1,19 @@
 # The Cyclone DDS telemetry link (host only): IDL types compiled by idlc,
 # the ring-fed writer thread behind hal::TelemetrySink, and vigil-monitor.
-find_package(CycloneDDS QUIET)
+# vigil_telemetry_link is what programs' --telemetry opens; without Cyclone
+# DDS (and in cross builds, whose sysroot has none) it only refuses.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(CycloneDDS QUIET)
+endif()
 if(NOT CycloneDDS_FOUND)
-  message(STATUS "Cyclone DDS not found (Debian: cyclonedds-dev cyclonedds-tools): "
-                 "the telemetry link, vigil-monitor and --telemetry are not built")
+  if(CMAKE_CROSSCOMPILING)
+    message(STATUS "Cross build: the Cyclone DDS telemetry link is host-only, not built")
+  else()
+    message(STATUS "Cyclone DDS not found (Debian: cyclonedds-dev cyclonedds-tools): "
+                   "the telemetry link, vigil-monitor and --telemetry are not built")
+  endif()
+  add_library(vigil_telemetry_link STATIC telemetry_link_absent.cpp)
+  target_link_libraries(vigil_telemetry_link PUBLIC vigil_hal PRIVATE vigil_warnings)
   return()
 endif()
 message(STATUS "Cyclone DDS ${CycloneDDS_VERSION}: building the telemetry link")
@@ -19,5 +29,8 @@ target_link_libraries(vigil_dds PUBLIC vigil_hal CycloneDDS::ddsc Threads::Threa
                                 PRIVATE vigil_dds_idl vigil_warnings)
 target_include_directories(vigil_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(vigil_dds vigil_dds_idl_generate)
+add_library(vigil_telemetry_link STATIC telemetry_link.cpp)
+target_link_libraries(vigil_telemetry_link PUBLIC vigil_hal PRIVATE vigil_dds vigil_warnings)
+
 # The checked-in loopback configuration, for tests and users (README).
 set(VIGIL_DDS_LOOPBACK_URI "file://${CMAKE_CURRENT_SOURCE_DIR}/loopback.xml" CACHE INTERNAL "")
