@@ -31,7 +31,7 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
 const char* sil_usage() {
   return "usage: vigil-sil [--scenario oncoming|intersection] [--t-adv S] [--behavior "
          "cooperative|distracted|aggressive|replay]\n"
-         "                [--seed N] [--duration S] [--telemetry] [--out DIR] [--replay FILE.csv]\n"
+         "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] [--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
          "       vigil-sil --campaign [--t-adv-list 0,1,2.5,4] [--behaviors distracted,aggressive]\n"
@@ -85,6 +85,9 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
     } else if (flag == "--duration") {
       if (!number(value, 0.1, 600, v)) return need("seconds in [0.1, 600]");
       o.duration_s = v;
+    } else if (flag == "--domain") {
+      if (!number(value, 0, 4e9, v) || v != std::floor(v)) return need("a DDS domain id (a whole number)");
+      o.domain = long(v);
     } else if (flag == "--out") {
       o.out_dir = value;
     } else if (flag == "--replay") {

@@ -16,6 +16,7 @@ struct SilOptions {
   std::uint64_t seed = 1;
   double duration_s = 15.0;
   bool telemetry = false;
+  long domain = -1;  // DDS domain of --telemetry; < 0: VIGIL_DDS_DOMAIN or CYCLONEDDS_URI's
   bool plots = true;
   bool quiet = false;
   std::string out_dir = "build/sil";

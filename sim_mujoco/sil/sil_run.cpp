@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "firmware/planner_loop.hpp"
+#include "hal/dds/telemetry_link.hpp"
 #include "hal/posix/posix_clock.hpp"
 #include "hal/software_watchdog.hpp"
+#include "hal/tee_telemetry.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "sim_mujoco/sil/recording_telemetry.hpp"
@@ -96,9 +98,12 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   SimActuator actuator(driver);
   const int cycles = int(std::lround(o.duration_s / double(spec.dt_s)));
   RecordingTelemetry telemetry(std::size_t(cycles) + 8, 4096);
+  hal::dds::TelemetryLink link;
+  if (o.telemetry && !link.open("vigil-sil", o.domain)) return 2;
+  hal::TeeTelemetry tee(telemetry, link.sink());
   hal::SoftwareWatchdog watchdog(clock, 200000);
   hal::posix::PosixClock stopwatch;
-  const firmware::Hal hal{clock, states, actuator, telemetry, watchdog, &stopwatch};
+  const firmware::Hal hal{clock, states, actuator, tee, watchdog, &stopwatch};
 
   // Metrics at every physics step.
   const planner::Polyline<double> ego_lane = in_double(spec.lanes[0]);
@@ -184,6 +189,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     }
   }
   if (!o.quiet) std::fprintf(stderr, "\n");
+  link.close(loop.counters());
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   double ego_end[6];
@@ -218,6 +224,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["fallbacks"] = k.fallbacks;
   summary["rejected_inputs"] = k.rejected_inputs;
   summary["infeasible_plans"] = k.infeasible_plans;
+  summary["telemetry"] = o.telemetry;
+  summary["telemetry_drops"] = k.telemetry_drops;
+  summary["telemetry_down_cycles"] = k.telemetry_down_cycles;
   summary["final_mode"] = hal::to_string(loop.mode());
   json lanes = json::array();
   for (const Marking& mk : world_of(spec).markings) lanes.push_back(mk.points);
@@ -250,11 +259,6 @@ firmware::PlannerLoop<planner::scenario::IntersectionSpec<double, 150>> g_inters
 }  // namespace
 
 int run_sil(const SilOptions& o, const std::string& models_dir) {
-  if (o.telemetry) {
-    std::fprintf(stderr,
-                 "vigil-sil: --telemetry needs the Cyclone DDS link (issue 5), not built yet\n");
-    return 2;
-  }
   const int steps = planner::steps_before(o.t_adv_s, 0.1);
   if (o.scenario == "intersection")
     return run(o, planner::scenario::intersection<double, 150>(steps), models_dir, g_intersection);
