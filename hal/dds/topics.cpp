@@ -27,6 +27,11 @@ dds_qos_t* qos(Topic t, int depth) {
     dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
   }
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  // Cyclone keeps a transient-local writer's history for late joiners by
+  // the durability-service history (default depth 1), not by `history`.
+  if (info.reliable)
+    dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return q;
 }
 

@@ -71,13 +71,11 @@ TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
   ASSERT_TRUE(poll_until(sub, got, 10, [&] {
     return !got.status.empty() && got.status.back().seq == kStatus - 1;
   })) << "received " << got.status.size();
-  // Transient-local keeps at most the writer's last `writer_depth` samples
-  // (a reader in the same process is handed the newest one only); what
-  // arrives is the newest, in order.
-  const auto depth = std::size_t(hal::dds::topic_info(hal::dds::Topic::status).writer_depth);
-  EXPECT_LE(got.status.size(), depth);
-  for (std::size_t i = 1; i < got.status.size(); ++i)
-    EXPECT_EQ(got.status[i].seq, got.status[i - 1].seq + 1);
+  // Transient-local: the writer's last `writer_depth` samples, in order
+  // (Cyclone keeps only 1 unless the durability service's depth says more).
+  const auto depth = std::uint32_t(hal::dds::topic_info(hal::dds::Topic::status).writer_depth);
+  ASSERT_EQ(got.status.size(), depth);
+  for (std::uint32_t i = 0; i < depth; ++i) EXPECT_EQ(got.status[i].seq, kStatus - depth + i);
   EXPECT_EQ(got.status.back().solve_us, 1000 + kStatus - 1);
 }
 

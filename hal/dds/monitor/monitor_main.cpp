@@ -1,0 +1,180 @@
+// vigil-monitor: subscribes to a Vigil run's telemetry (vigil-sil or
+// vigil-firmware-host with --telemetry) and shows it live, records it, or
+// prints one snapshot for scripts. Lost samples are reported as gaps.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "hal/dds/monitor/monitor_state.hpp"
+#include "hal/dds/monitor/record.hpp"
+#include "hal/dds/telemetry_subscriber.hpp"
+#include "hal/dds/topics.hpp"
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+const char* kUsage =
+    "usage: vigil-monitor [--domain N] [--once] [--record FILE.jsonl] [--duration S]\n"
+    "                     [--until-done] [--wait S] [--no-view] [--refresh-ms MS]\n"
+    "  live view of a Vigil run's telemetry over DDS (refreshes in place; Ctrl-C quits)\n"
+    "  --once        print one snapshot as soon as a status arrives, then exit (1: none in --wait s)\n"
+    "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
+    "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
+    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n";
+
+struct Options {
+  long domain = -1;
+  bool once = false, until_done = false, view = true;
+  std::string record;
+  double duration_s = 0;  // 0: until interrupted
+  double wait_s = 10;
+  int refresh_ms = 500;
+};
+
+bool number(const char* text, double lo, double hi, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && out >= lo && out <= hi;
+}
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int a = 1; a < argc; ++a) {
+    const std::string f = argv[a];
+    const bool has = a + 1 < argc;
+    double v = 0;
+    if (f == "--once") {
+      o.once = true;
+    } else if (f == "--until-done") {
+      o.until_done = true;
+    } else if (f == "--no-view") {
+      o.view = false;
+    } else if (f == "--domain" && has && number(argv[a + 1], 0, 4e9, v) && v == double(long(v))) {
+      o.domain = long(v), ++a;
+    } else if (f == "--record" && has) {
+      o.record = argv[++a];
+    } else if (f == "--duration" && has && number(argv[a + 1], 0.01, 1e7, v)) {
+      o.duration_s = v, ++a;
+    } else if (f == "--wait" && has && number(argv[a + 1], 0.01, 1e5, v)) {
+      o.wait_s = v, ++a;
+    } else if (f == "--refresh-ms" && has && number(argv[a + 1], 10, 60000, v)) {
+      o.refresh_ms = int(v), ++a;
+    } else {
+      std::fprintf(stderr, "vigil-monitor: bad argument '%s'%s\n%s", f.c_str(),
+                   has ? "" : " (or its value is missing)", kUsage);
+      return false;
+    }
+  }
+  if (!isatty(STDOUT_FILENO)) o.view = false;  // no escape codes into files and pipes
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using vigil::monitor::Clock;
+  Options o;
+  if (!parse(argc, argv, o)) return 2;
+  std::uint32_t domain = 0;
+  const char* bad = nullptr;
+  if (!vigil::hal::dds::resolve_domain(o.domain, domain, bad)) {
+    std::fprintf(stderr, "vigil-monitor: %s\n", bad);
+    return 2;
+  }
+  std::ofstream record;
+  if (!o.record.empty()) {
+    record.open(o.record);
+    if (!record) {
+      std::fprintf(stderr, "vigil-monitor: cannot write %s\n", o.record.c_str());
+      return 2;
+    }
+  }
+  vigil::hal::dds::TelemetrySubscriber sub;
+  std::string error;
+  if (!sub.start(domain, error)) {
+    std::fprintf(stderr, "vigil-monitor: %s\n", error.c_str());
+    return 1;
+  }
+  std::signal(SIGINT, [](int) { g_interrupted = true; });
+  std::signal(SIGTERM, [](int) { g_interrupted = true; });
+
+  const int shown_domain = domain == DDS_DOMAIN_DEFAULT ? -1 : int(domain);
+  vigil::monitor::MonitorState state;
+  const Clock::time_point start = Clock::now();
+  auto since_start = [&](Clock::time_point t) { return std::chrono::duration<double>(t - start).count(); };
+  auto write = [&](const std::string& line) {
+    if (record.is_open()) record << line << '\n';
+  };
+  auto gap = [&](const char* topic, std::uint32_t missing, std::uint32_t seq, double rx) {
+    if (missing == 0) return;
+    write(vigil::monitor::gap_line(topic, missing, seq, rx));
+    if (!o.view) std::fprintf(stderr, "vigil-monitor: GAP: %u %s samples lost before seq %u\n", missing, topic, seq);
+  };
+  vigil::hal::dds::SampleHandlers h;
+  h.status = [&](const vigil_telemetry_PlannerStatus& s) {
+    const Clock::time_point now = Clock::now();
+    const double rx = since_start(now);
+    gap("status", state.on_status(s, now), s.seq, rx);
+    write(vigil::monitor::record_line(s, rx));
+  };
+  h.event = [&](const vigil_telemetry_Event& e) {
+    const double rx = since_start(Clock::now());
+    gap("event", state.on_event(e), e.seq, rx);
+    write(vigil::monitor::record_line(e, rx));
+  };
+  h.plan = [&](const vigil_telemetry_PlannedTrajectory& p) {
+    state.on_plan(p);
+    write(vigil::monitor::record_line(p, since_start(Clock::now())));
+  };
+  h.states = [&](const vigil_telemetry_VehicleState& v) {
+    state.on_states(v);
+    write(vigil::monitor::record_line(v, since_start(Clock::now())));
+  };
+
+  bool seen_publisher = false;
+  int exit_code = 0;
+  Clock::time_point last_view{};
+  while (!g_interrupted) {
+    const int n = sub.poll(50, h);
+    if (n < 0) {
+      std::fprintf(stderr, "vigil-monitor: DDS read failed: %s\n", dds_strretcode(n));
+      exit_code = 1;
+      break;
+    }
+    const Clock::time_point now = Clock::now();
+    const double t = since_start(now);
+    if (o.once && state.has_status()) {
+      std::fputs(state.snapshot(shown_domain, sub.publishers()).c_str(), stdout);
+      break;
+    }
+    const int publishers = sub.publishers();
+    seen_publisher = seen_publisher || publishers > 0 || state.has_status();
+    // Done: the publisher left and nothing more is arriving.
+    if (o.until_done && seen_publisher && publishers == 0 && n == 0) break;
+    if (t > o.wait_s && ((o.once && !state.has_status()) || (o.until_done && !seen_publisher))) {
+      std::fprintf(stderr, "vigil-monitor: no %s on domain %s within %.1f s\n",
+                   o.once ? "status sample" : "publisher",
+                   shown_domain < 0 ? "default" : std::to_string(shown_domain).c_str(), o.wait_s);
+      exit_code = 1;
+      break;
+    }
+    if (o.duration_s > 0 && t >= o.duration_s) break;
+    if (o.view && now - last_view >= std::chrono::milliseconds(o.refresh_ms)) {
+      last_view = now;
+      std::fputs("\033[H\033[2J", stdout);  // home, clear: refresh in place
+      std::fputs(state.snapshot(shown_domain, publishers).c_str(), stdout);
+      std::fflush(stdout);
+    }
+  }
+  if (o.once && !state.has_status()) exit_code = 1;
+  if (record.is_open()) record.flush();
+  std::printf("%s\n", state.summary().c_str());
+  return exit_code;
+}

@@ -1,0 +1,129 @@
+#include "hal/dds/monitor/monitor_state.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+
+#include "hal/telemetry.hpp"
+#include "planner/core/status.hpp"
+
+namespace vigil::monitor {
+namespace {
+
+constexpr std::size_t kRecent = 50;  // statuses the cycle rate is measured over
+constexpr std::size_t kEvents = 8;   // events the view lists
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::size_t(p * double(v.size() - 1) + 0.5)];
+}
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return buf;
+}
+
+}  // namespace
+
+const char* mode_name(int mode) {
+  return mode >= 0 && mode <= int(hal::Mode::safe_stop) ? hal::to_string(hal::Mode(mode)) : "?";
+}
+
+const char* event_name(int code) {
+  static const char* const names[] = {"mode_change", "input_rejected", "fallback",
+                                      "overrun",     "slip",           "infeasible_plan"};
+  return code >= 0 && code < 6 ? names[code] : "?";
+}
+
+std::string event_detail(const vigil_telemetry_Event& e) {
+  switch (e.code) {
+    case vigil_telemetry_EVENT_MODE_CHANGE:
+      return format("%s -> %s", mode_name(e.from_mode), mode_name(e.mode));
+    case vigil_telemetry_EVENT_INPUT_REJECTED:
+      return e.detail < unsigned(hal::kRejectReasons) ? hal::to_string(hal::RejectReason(e.detail))
+                                                      : format("reason %u", e.detail);
+    case vigil_telemetry_EVENT_FALLBACK: return format("%u in a row", e.detail);
+    case vigil_telemetry_EVENT_OVERRUN: return format("solve %.2f ms", e.detail * 1e-3);
+    case vigil_telemetry_EVENT_SLIP: return format("%u cycles missed", e.detail);
+    case vigil_telemetry_EVENT_INFEASIBLE_PLAN: return "executed, flagged";
+  }
+  return format("%u", e.detail);
+}
+
+std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s, Clock::time_point rx) {
+  const std::uint32_t missing = status_seq_.see(s.seq);
+  if (missing > 0) last_gap_ = format("%u status samples lost before seq %u", missing, s.seq);
+  last_ = s;
+  solve_ms_.push_back(s.solve_us * 1e-3);
+  recent_.emplace_back(s.time_us, rx);
+  if (recent_.size() > kRecent) recent_.pop_front();
+  return missing;
+}
+
+std::uint32_t MonitorState::on_event(const vigil_telemetry_Event& e) {
+  const std::uint32_t missing = event_seq_.see(e.seq);
+  if (missing > 0) last_gap_ = format("%u events lost before event seq %u", missing, e.seq);
+  events_.push_back(e);
+  if (events_.size() > kEvents) events_.pop_front();
+  return missing;
+}
+
+void MonitorState::on_plan(const vigil_telemetry_PlannedTrajectory& p) { plan_seq_.see(p.seq); }
+void MonitorState::on_states(const vigil_telemetry_VehicleState& v) { states_seq_.see(v.seq); }
+
+std::string MonitorState::snapshot(int domain, int publishers) const {
+  std::string out = format("vigil-monitor  domain %s  publishers %d\n",
+                           domain < 0 ? "default" : std::to_string(domain).c_str(), publishers);
+  if (!has_status()) return out + "waiting for status samples...\n";
+  const vigil_telemetry_PlannerStatus& s = last_;
+  const vigil_telemetry_LoopCounters& c = s.counters;
+  double loop_hz = 0, rx_hz = 0;
+  if (recent_.size() >= 2) {
+    const double dt_loop = double(recent_.back().first - recent_.front().first) * 1e-6;
+    const double dt_rx = std::chrono::duration<double>(recent_.back().second - recent_.front().second).count();
+    const double n = double(recent_.size() - 1);
+    loop_hz = dt_loop > 0 ? n / dt_loop : 0;
+    rx_hz = dt_rx > 0 ? n / dt_rx : 0;
+  }
+  out += format("mode        %-10s seq %u  t %.1f s  cycles %u\n", mode_name(s.mode), s.seq,
+                double(s.time_us) * 1e-6, c.cycles);
+  out += format("cycle rate  %.1f Hz (loop clock)  %.1f Hz received\n", loop_hz, rx_hz);
+  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu samples)  last %.2f ms\n",
+                percentile(solve_ms_, 0.5), percentile(solve_ms_, 0.99), percentile(solve_ms_, 1.0),
+                solve_ms_.size(), s.solve_us * 1e-3);
+  out += format("plan        %s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
+                planner::to_string(planner::SolveStatus(s.solve_status)), unsigned(s.iterations),
+                s.max_violation, s.min_separation_m, s.plan_fresh ? "" : " (not fresh)");
+  out += format("deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks %u\n",
+                c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
+  out += format("telemetry   drops %u  link-down cycles %u\n", c.telemetry_drops, c.telemetry_down_cycles);
+  out += format("received    status %llu (lost %llu in %llu gaps)  events %llu (lost %llu)  plans %llu  states %llu\n",
+                (unsigned long long)status_seq_.received, (unsigned long long)status_seq_.lost,
+                (unsigned long long)status_seq_.gaps, (unsigned long long)event_seq_.received,
+                (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
+                (unsigned long long)states_seq_.received);
+  if (!last_gap_.empty()) out += "GAP         " + last_gap_ + "\n";
+  out += "last events\n";
+  for (auto it = events_.rbegin(); it != events_.rend(); ++it)
+    out += format("  %8.2f s  %-15s %s\n", double(it->time_us) * 1e-6, event_name(it->code),
+                  event_detail(*it).c_str());
+  return out;
+}
+
+std::string MonitorState::summary() const {
+  return format("vigil-monitor: status %llu received (seq %u..%u), %llu lost in %llu gaps, %llu restarts; "
+                "events %llu received, %llu lost; plans %llu; states %llu",
+                (unsigned long long)status_seq_.received, status_seq_.first, status_seq_.last,
+                (unsigned long long)status_seq_.lost, (unsigned long long)status_seq_.gaps,
+                (unsigned long long)status_seq_.restarts, (unsigned long long)event_seq_.received,
+                (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
+                (unsigned long long)states_seq_.received);
+}
+
+}  // namespace vigil::monitor
