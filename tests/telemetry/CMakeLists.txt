@@ -16,7 +16,7 @@ set(vigil_dds_next_domain 100)
 function(vigil_dds_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE vigil_dds vigil_warnings GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   set(domain ${vigil_dds_next_domain})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT 60
     RESOURCE_LOCK dds-domain-${domain}
@@ -32,3 +32,10 @@ vigil_dds_test(vigil-test-dds-link telemetry dds_link_test.cpp)
 # (both presets, like tests/firmware's no-heap test).
 vigil_dds_test(vigil-test-loop-no-heap-dds firmware loop_no_heap_dds_test.cpp)
 target_link_libraries(vigil-test-loop-no-heap-dds PRIVATE vigil_firmware vigil_test_support)
+
+# A burst that overfills the ring: counted, not blocking. Compares loop
+# timings, so not under the sanitizers.
+if(NOT VIGIL_SANITIZE)
+  vigil_dds_test(vigil-test-telemetry-burst telemetry burst_test.cpp)
+  target_link_libraries(vigil-test-telemetry-burst PRIVATE vigil_firmware)
+endif()
