@@ -39,3 +39,56 @@ if(NOT VIGIL_SANITIZE)
   vigil_dds_test(vigil-test-telemetry-burst telemetry burst_test.cpp)
   target_link_libraries(vigil-test-telemetry-burst PRIVATE vigil_firmware)
 endif()
+
+# Between processes (check_link.py): a publisher (vigil-sil or
+# vigil-firmware-host with --telemetry) and vigil-monitor recording. Real
+# time and several processes: host-release only, not under sanitizers.
+if(VIGIL_SANITIZE OR NOT TARGET vigil-monitor)
+  return()
+endif()
+set(check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_link.py)
+set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(monitor $<TARGET_FILE:vigil-monitor>)
+set(fw $<TARGET_FILE:vigil-firmware-host>)
+set(bad_uri "file://${CMAKE_CURRENT_SOURCE_DIR}/does-not-exist.xml")
+# link_test(NAME DOMAIN ENV CASE-ARGS...): ENV is the CYCLONEDDS_URI to use.
+function(link_test name domain uri)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS telemetry TIMEOUT 120
+    ENVIRONMENT "CYCLONEDDS_URI=${uri}" RESOURCE_LOCK dds-domain-${domain})
+endfunction()
+
+if(TARGET vigil-sil)
+  set(sil $<TARGET_FILE:vigil-sil>)
+  set(sil_run --t-adv 0 --behavior cooperative --duration 5 --no-plots --quiet)
+  link_test(telemetry-sil-loopback-loses-nothing 120 ${VIGIL_DDS_LOOPBACK_URI}
+    ${check} loopback --domain 120 --monitor ${monitor} --out ${runs}/sil-loopback --
+    ${sil} ${sil_run} --telemetry --domain 120 --out ${runs}/sil-loopback)
+  link_test(telemetry-sil-link-down-runs-on 121 ${bad_uri}
+    ${check} link-down --out ${runs}/sil-down --
+    ${sil} ${sil_run} --telemetry --domain 121 --out ${runs}/sil-down)
+  link_test(telemetry-sil-no-subscriber-runs-on 122 ${VIGIL_DDS_LOOPBACK_URI}
+    ${check} no-subscriber --out ${runs}/sil-alone --
+    ${sil} ${sil_run} --telemetry --domain 122 --out ${runs}/sil-alone)
+endif()
+link_test(telemetry-firmware-loopback-loses-nothing 123 ${VIGIL_DDS_LOOPBACK_URI}
+  ${check} loopback --domain 123 --monitor ${monitor} --out ${runs}/fw-loopback --
+  ${fw} --cycles 30 --telemetry --domain 123)
+link_test(telemetry-firmware-bad-domain-runs-on 124 ${VIGIL_DDS_LOOPBACK_URI}
+  ${check} link-down --out ${runs}/fw-down --
+  ${fw} --cycles 20 --telemetry --domain 300)
+link_test(telemetry-late-monitor-gets-history 125 ${VIGIL_DDS_LOOPBACK_URI}
+  ${check} late-join --domain 125 --monitor ${monitor} --out ${runs}/late --after 5 --
+  ${fw} --cycles 70 --telemetry --domain 125)
+# --once prints a snapshot of a live run (add_test directly: the script's
+# semicolons would split through a function's ARGN).
+add_test(NAME telemetry-monitor-once-snapshot
+  COMMAND sh -c "\"$0\" --cycles 40 --telemetry --domain 126 >/dev/null 2>&1 & sleep 1; \"$1\" --once --domain 126 --wait 20; s=$?; wait; exit $s"
+          ${fw} ${monitor})
+set_tests_properties(telemetry-monitor-once-snapshot PROPERTIES LABELS telemetry TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-126
+  PASS_REGULAR_EXPRESSION "mode +ACTIVE .*cycle rate +[0-9.]+ Hz.*solve +p50 [0-9.]+ ms +p99 [0-9.]+ ms +max")
+# Bad command lines.
+add_test(NAME telemetry-monitor-bad-argument COMMAND ${monitor} --domain banana)
+set_tests_properties(telemetry-monitor-bad-argument PROPERTIES LABELS telemetry
+  PASS_REGULAR_EXPRESSION "bad argument '--domain'")

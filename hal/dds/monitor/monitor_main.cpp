@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
 
   bool seen_publisher = false;
   int exit_code = 0;
-  Clock::time_point last_view{};
+  Clock::time_point last_view{}, first_status{};
   while (!g_interrupted) {
     const int n = sub.poll(50, h);
     if (n < 0) {
@@ -150,7 +150,9 @@ int main(int argc, char** argv) {
     }
     const Clock::time_point now = Clock::now();
     const double t = since_start(now);
-    if (o.once && state.has_status()) {
+    // --once: a moment for the other topics' history to arrive too.
+    if (o.once && state.has_status() && first_status == Clock::time_point{}) first_status = now;
+    if (o.once && state.has_status() && now - first_status >= std::chrono::milliseconds(300)) {
       std::fputs(state.snapshot(shown_domain, sub.publishers()).c_str(), stdout);
       break;
     }
