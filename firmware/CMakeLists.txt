@@ -14,3 +14,8 @@ else()
   target_link_libraries(vigil-firmware-host PRIVATE vigil_firmware vigil_hal_posix vigil_freestanding
                                                     vigil_telemetry_link vigil_warnings)
 endif()
+
+# The telemetry benchmark needs the DDS link (host builds with Cyclone DDS).
+if(VIGIL_BUILD_BENCH AND TARGET vigil_dds)
+  add_subdirectory(bench)
+endif()
