@@ -15,6 +15,8 @@ packages=(
   qemu-user qemu-system-arm
   # software in the loop (issue 4): MuJoCo (its CMake package needs qhull)
   libmujoco-dev libqhull-dev
+  # telemetry link (issue 5): Cyclone DDS 0.10 (libddsc, libcycloneddsidl) and idlc
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
