@@ -12,4 +12,5 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(baremetal)
 else()
   add_subdirectory(posix)
+  add_subdirectory(dds)  # the link itself only on the host, with Cyclone DDS
 endif()
