@@ -275,6 +275,10 @@ class PlannerLoop {
     return true;
   }
 
+  // How far a plan is outside its constraints. Slack is not a merit: a plan
+  // that meets every row is as good as one that meets them with room.
+  static Scalar excess(Scalar violation) { return violation > Scalar(0) ? violation : Scalar(0); }
+
   bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) const {
     using S = planner::SolveStatus;
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
@@ -285,10 +289,11 @@ class PlannerLoop {
       case S::infeasible:
         // Flagged and executed, unless it violates the constraints clearly
         // more than the plan already being executed (a solver gone astray).
-        return !warm || st.max_violation <= fallback_violation + cfg_.infeasible_margin;
+        return !warm || excess(st.max_violation) <= excess(fallback_violation) + cfg_.infeasible_margin;
       case S::max_iterations:
       case S::deadline:
-        return st.iterations >= 1 && (!warm || st.max_violation <= fallback_violation);
+        return st.iterations >= 1 &&
+               (!warm || excess(st.max_violation) <= excess(fallback_violation));
       case S::diverged:
       case S::invalid_input:
         return false;
