@@ -257,20 +257,23 @@ class PlannerLoop {
     return planner::max_violation(spec_, scratch_, 1, static_cast<Rows*>(nullptr)).max;
   }
 
-  // Lane, speed and steering rows are each player's own conduct; a plan
-  // that breaks them by more than the tolerance beyond where the measured
-  // state already is is not a motion anyone can drive (wheels past their
-  // stops, speeds past the limit): the solver went astray whatever its
-  // status says. Proximity rows are what an infeasible game gives up; the
-  // comparison with the executed plan judges those.
+  // The ego's lane, speed and steering rows are its own conduct. A plan
+  // that breaks one of them by more than the tolerance beyond where the
+  // measured state already is, within the steps the loop may execute it
+  // before a newer plan or SAFE_STOP takes over, is not a motion the car can
+  // drive (wheels past their stops, speed past the limit): the solver went
+  // astray, whatever its status says. Proximity rows are what an infeasible
+  // game gives up; the comparison with the executed plan judges those.
   bool conduct_is_sane() const {
-    std::array<Scalar, Spec::kMaxRows> row_max{};
-    planner::max_violation(spec_, ws_.solution, 1, &row_max);
+    const long long per_cycle = cfg_.replan_period_us / step_us_;
+    const int last = int(std::min<long long>(K, (cfg_.max_fallback_cycles + 1) * per_cycle));
     for (int r = 0; r < spec_.num_rows; ++r) {
       const auto& row = spec_.rows[r];
-      if (row.kind == planner::RowKind::proximity) continue;
-      const Scalar at_x0 = planner::constraint_value(spec_, row, spec_.x0).value;
-      if (row_max[r] > std::max(Scalar(0), at_x0) + Scalar(cfg_.conduct_tolerance)) return false;
+      if (row.owner != 0 || row.kind == planner::RowKind::proximity) continue;
+      const Scalar allowed = std::max(Scalar(0), planner::constraint_value(spec_, row, spec_.x0).value) +
+                             Scalar(cfg_.conduct_tolerance);
+      for (int k = 1; k <= last; ++k)
+        if (planner::constraint_value(spec_, row, ws_.solution.x[k]).value > allowed) return false;
     }
     return true;
   }

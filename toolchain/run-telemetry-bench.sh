@@ -3,11 +3,15 @@
 # 100 Hz status publishing for SECONDS (default 60) with telemetry off, then
 # on with vigil-monitor recording over loopback in another process. Reports
 # the worst cycle time of each and their ratio, and the samples lost.
+# Both runs put the loop's thread at SCHED_FIFO priority VIGIL_BENCH_RT
+# (default 50; 0 = normal policy, e.g. without root), as a Linux ECU would;
+# DDS and the writer thread stay at normal priority.
 #   toolchain/run-telemetry-bench.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 domain="${VIGIL_BENCH_DOMAIN:-140}"
+rt="${VIGIL_BENCH_RT:-50}"
 build=build/host-release
 out="$build/telemetry-bench"
 cmake --build --preset host-release -j2 --target vigil-telemetry-bench vigil-monitor >/dev/null
@@ -15,12 +19,12 @@ mkdir -p "$out"
 export CYCLONEDDS_URI="file://$PWD/hal/dds/loopback.xml"
 bench="$build/firmware/bench/vigil-telemetry-bench"
 
-"$bench" --seconds "$seconds" | tee "$out/off.txt"
+"$bench" --seconds "$seconds" --rt "$rt" | tee "$out/off.txt"
 "$build/hal/dds/vigil-monitor" --domain "$domain" --until-done --wait 60 --no-view \
   --record "$out/record.jsonl" > "$out/monitor.txt" 2>&1 &
 monitor=$!
 sleep 1
-"$bench" --seconds "$seconds" --telemetry --domain "$domain" 2> "$out/link.txt" | tee "$out/on.txt"
+"$bench" --seconds "$seconds" --rt "$rt" --telemetry --domain "$domain" 2> "$out/link.txt" | tee "$out/on.txt"
 wait "$monitor"
 cat "$out/link.txt" "$out/monitor.txt"
 /usr/bin/python3 - "$out" <<'PY'

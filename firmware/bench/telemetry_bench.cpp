@@ -15,6 +15,7 @@
 #include "firmware/plant/kinematic_plant.hpp"
 #include "hal/dds/telemetry_link.hpp"
 #include "hal/posix/posix_clock.hpp"
+#include "hal/posix/realtime.hpp"
 #include "hal/software_watchdog.hpp"
 #include "planner/scenarios/oncoming.hpp"
 
@@ -60,15 +61,18 @@ int main(int argc, char** argv) {
   double seconds = 60;
   bool telemetry = false;
   long domain = -1;
+  int rt_priority = 0;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--telemetry") == 0) {
       telemetry = true;
     } else if (std::strcmp(argv[a], "--seconds") == 0 && a + 1 < argc) {
       seconds = std::atof(argv[++a]);
+    } else if (std::strcmp(argv[a], "--rt") == 0 && a + 1 < argc) {
+      rt_priority = std::atoi(argv[++a]);
     } else if (std::strcmp(argv[a], "--domain") == 0 && a + 1 < argc) {
       domain = std::atol(argv[++a]);
     } else {
-      std::fprintf(stderr, "usage: vigil-telemetry-bench [--seconds S] [--telemetry [--domain N]]\n");
+      std::fprintf(stderr, "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--telemetry [--domain N]]\n");
       return 2;
     }
   }
@@ -84,6 +88,15 @@ int main(int argc, char** argv) {
   vigil::hal::SoftwareWatchdog watchdog(clock, 2 * cfg.replan_period_us);
   vigil::hal::dds::TelemetryLink link;
   if (telemetry && !link.open("vigil-telemetry-bench", domain)) return 2;
+  // After the link is open: DDS's threads and the writer keep the normal
+  // policy, only this (the loop's) thread becomes real-time.
+  if (rt_priority > 0) {
+    const std::string why = vigil::hal::posix::make_calling_thread_realtime(rt_priority);
+    if (!why.empty()) {
+      std::fprintf(stderr, "vigil-telemetry-bench: --rt %d: %s\n", rt_priority, why.c_str());
+      return 2;
+    }
+  }
   TimedSink timed(link.sink(), clock, std::size_t(cycles));
   g_plant.reset(spec, clock);
   const vigil::firmware::Hal hal{clock, g_plant, g_plant, timed, watchdog};
@@ -99,9 +112,9 @@ int main(int argc, char** argv) {
   const vigil::hal::LoopCounters& k = g_loop.counters();
   const std::vector<double>& us = timed.cycle_us();
   std::printf("telemetry=%s cycles=%zu mode=%s cycle_us_p50=%.0f cycle_us_p99=%.0f cycle_us_max=%.0f "
-              "overruns=%u slips=%u telemetry_drops=%u telemetry_down_cycles=%u\n",
+              "overruns=%u slips=%u telemetry_drops=%u telemetry_down_cycles=%u rt_priority=%d\n",
               telemetry ? "on" : "off", us.size(), vigil::hal::to_string(g_loop.mode()), percentile(us, 0.5),
               percentile(us, 0.99), percentile(us, 1.0), k.overruns, k.slips, k.telemetry_drops,
-              k.telemetry_down_cycles);
+              k.telemetry_down_cycles, rt_priority);
   return 0;
 }
