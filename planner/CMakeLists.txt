@@ -26,6 +26,16 @@ if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
     VERBATIM)
 endif()
 
+# Scenario files (JSON) for the host tools. Defined outside VIGIL_BUILD_TOOLS
+# because vigil-sil links it too, and vigil-sil and the loader's tests also
+# build under the sanitizers (host-debug), where the tools are off.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(vigil_scenario_file STATIC tools/scenario_file.cpp)
+  target_link_libraries(vigil_scenario_file PUBLIC vigil_planner nlohmann_json::nlohmann_json
+                                            PRIVATE vigil_warnings)
+endif()
+
 if(VIGIL_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(tools)
 endif()
