@@ -9,7 +9,10 @@ namespace vigil::tools {
 const char* const kSolveUsage =
     "usage: vigil-solve --scenario oncoming|intersection|merge --t-adv SECONDS\n"
     "                   [--steps 100|150] [--warm-start FILE.json] [--max-iterations N]\n"
-    "                   --out FILE.json\n";
+    "                   --out FILE.json\n"
+    "       vigil-solve --scenario-file SCENARIO.json [--t-adv SECONDS] [--steps 100|150]\n"
+    "                   [--warm-start FILE.json] [--max-iterations N] --out FILE.json\n"
+    "       vigil-solve --dump-scenario oncoming|intersection [--t-adv SECONDS] --out SCENARIO.json\n";
 
 namespace {
 
@@ -41,6 +44,13 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
       if (args.scenario != "oncoming" && args.scenario != "intersection" &&
           args.scenario != "merge")
         return "unknown scenario \"" + args.scenario + "\" (oncoming, intersection, merge)";
+    } else if (flag == "--scenario-file") {
+      args.scenario_file = value;
+    } else if (flag == "--dump-scenario") {
+      args.dump_scenario = value;
+      if (args.dump_scenario != "oncoming" && args.dump_scenario != "intersection")
+        return "--dump-scenario writes a built-in scenario: oncoming or intersection, got \"" +
+               args.dump_scenario + "\"";
     } else if (flag == "--t-adv") {
       if (!parse_double(value, args.t_adv_s))
         return "--t-adv needs a number of seconds, got \"" + std::string(value) + "\"";
@@ -60,8 +70,15 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
       return "unknown option " + flag;
     }
   }
-  if (args.scenario.empty()) return "--scenario is required";
-  if (!have_t_adv) return "--t-adv is required";
+  args.t_adv_given = have_t_adv;
+  const int sources = int(!args.scenario.empty()) + int(!args.scenario_file.empty()) +
+                      int(!args.dump_scenario.empty());
+  if (sources > 1) return "give one of --scenario, --scenario-file and --dump-scenario";
+  if (sources == 0) return "--scenario is required (or --scenario-file, --dump-scenario)";
+  if (!args.dump_scenario.empty() && !args.warm_start.empty())
+    return "--dump-scenario solves nothing: --warm-start does not apply";
+  // A file carries its own t_adv_s; a dump defaults to vigil-sil's 2.5 s.
+  if (!args.scenario.empty() && !have_t_adv) return "--t-adv is required";
   if (args.out.empty()) return "--out is required";
   return {};
 }

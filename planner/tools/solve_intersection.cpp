@@ -5,11 +5,11 @@
 
 namespace vigil::tools {
 
-int solve_intersection(const SolveArgs& args) {
+int solve_intersection(const SolveArgs& args, const Scenario* file) {
   using namespace planner::scenario;
   if (args.steps == 100)
-    return solve_and_write<IntersectionSpec<double, 100>>(args, &intersection<double, 100>);
-  return solve_and_write<IntersectionSpec<double, 150>>(args, &intersection<double, 150>);
+    return solve_and_write<IntersectionSpec<double, 100>>(args, &intersection<double, 100>, file);
+  return solve_and_write<IntersectionSpec<double, 150>>(args, &intersection<double, 150>, file);
 }
 
 }  // namespace vigil::tools

@@ -5,11 +5,11 @@
 
 namespace vigil::tools {
 
-int solve_oncoming(const SolveArgs& args) {
+int solve_oncoming(const SolveArgs& args, const Scenario* file) {
   using namespace planner::scenario;
   if (args.steps == 100)
-    return solve_and_write<OncomingSpec<double, 100>>(args, &oncoming<double, 100>);
-  return solve_and_write<OncomingSpec<double, 150>>(args, &oncoming<double, 150>);
+    return solve_and_write<OncomingSpec<double, 100>>(args, &oncoming<double, 100>, file);
+  return solve_and_write<OncomingSpec<double, 150>>(args, &oncoming<double, 150>, file);
 }
 
 }  // namespace vigil::tools

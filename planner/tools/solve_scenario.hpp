@@ -1,6 +1,7 @@
 #pragma once
-// One vigil-solve run for one compiled (scenario, K): build the game, solve
-// it (cold or from a warm-start file) and write the solution file.
+// One vigil-solve run for one compiled (scenario, K): build the game (the
+// built-in one or from a scenario file), solve it (cold or from a
+// warm-start file) and write the solution file.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -8,21 +9,34 @@
 
 #include "planner/scenarios/scenario_building.hpp"
 #include "planner/solver/ilq_solver.hpp"
+#include "scenario_file.hpp"
 #include "solution_file.hpp"
 #include "solve_args.hpp"
 
 namespace vigil::tools {
 
+// `file`, when given, replaces the built-in `make` (and must outlive the solve:
+// the game's names point into it).
 template <typename Spec>
-int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps)) {
+int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps),
+                    const Scenario* file = nullptr) {
   using Solver = planner::IlqSolver<Spec>;
   using Scalar = typename Spec::Scalar;
   // Static: the workspace of the larger games does not fit a thread's stack.
   static typename Solver::WS ws;
   static Spec spec;
-  spec = make(0);
-  planner::scenario::set_adversarial_steps(spec,
-                                           planner::steps_before(Scalar(args.t_adv_s), spec.dt_s));
+  if (file) {
+    const std::string why = to_game_spec(*file, args.t_adv_s, spec);
+    if (!why.empty()) {
+      std::fprintf(stderr, "vigil-solve: scenario file %s: %s\n", args.scenario_file.c_str(),
+                   why.c_str());
+      return 2;
+    }
+  } else {
+    spec = make(0);
+    planner::scenario::set_adversarial_steps(
+        spec, planner::steps_before(Scalar(args.t_adv_s), spec.dt_s));
+  }
 
   planner::SolverOptions<Scalar> opt;
   if (args.max_iterations > 0) opt.max_iterations = args.max_iterations;
@@ -80,8 +94,8 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps)) 
   return 0;
 }
 
-int solve_oncoming(const SolveArgs& args);
-int solve_intersection(const SolveArgs& args);
+int solve_oncoming(const SolveArgs& args, const Scenario* file = nullptr);
+int solve_intersection(const SolveArgs& args, const Scenario* file = nullptr);
 int solve_merge(const SolveArgs& args);
 
 }  // namespace vigil::tools
