@@ -8,7 +8,8 @@ add_library(vigil_sil STATIC
   sil_run.cpp
   sim_hal.cpp)
 target_link_libraries(vigil_sil PUBLIC vigil_sim_world vigil_firmware vigil_hal_posix
-                                       nlohmann_json::nlohmann_json PRIVATE vigil_warnings)
+                                       vigil_scenario_file nlohmann_json::nlohmann_json
+                                PRIVATE vigil_warnings)
 target_compile_definitions(vigil_sil PUBLIC
   VIGIL_SIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -36,7 +36,9 @@ std::string fmt(double v, int decimals) {
 }
 
 pid_t spawn(const std::string& exe, const SilOptions& o, const Job& j) {
-  std::vector<std::string> args = {exe, "--scenario", o.scenario, "--t-adv", fmt(j.t_adv_s, 3),
+  std::vector<std::string> args = {exe, o.scenario_file.empty() ? "--scenario" : "--scenario-file",
+                                   o.scenario_file.empty() ? o.scenario : o.scenario_file,
+                                   "--t-adv", fmt(j.t_adv_s, 3),
                                    "--behavior", to_string(j.behaviour), "--seed",
                                    std::to_string(j.seed), "--duration", fmt(o.duration_s, 3),
                                    "--out", j.dir, "--no-plots", "--quiet"};

@@ -29,12 +29,13 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
 }  // namespace
 
 const char* sil_usage() {
-  return "usage: vigil-sil [--scenario oncoming|intersection] [--t-adv S] [--behavior "
-         "cooperative|distracted|aggressive|replay]\n"
+  return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv S]\n"
+         "                [--behavior cooperative|distracted|aggressive|replay]\n"
          "                [--seed N] [--duration S] [--telemetry] [--out DIR] [--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
-         "       vigil-sil --campaign [--t-adv-list 0,1,2.5,4] [--behaviors distracted,aggressive]\n"
+         "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list 0,1,2.5,4]\n"
+         "                [--behaviors distracted,aggressive]\n"
          "                [--seeds 20] [--duration S] [--jobs N] --out DIR\n"
          "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
          "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR.\n";
@@ -42,6 +43,7 @@ const char* sil_usage() {
 
 bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error, bool& help) {
   help = false;
+  bool scenario_given = false;
   for (int a = 1; a < argc; ++a) {
     const std::string flag = argv[a];
     const bool has = a + 1 < argc;
@@ -73,9 +75,13 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       if (std::strcmp(value, "oncoming") != 0 && std::strcmp(value, "intersection") != 0)
         return need("oncoming or intersection");
       o.scenario = value;
+      scenario_given = true;
+    } else if (flag == "--scenario-file") {
+      o.scenario_file = value;
     } else if (flag == "--t-adv") {
       if (!number(value, 0, 15, v)) return need("seconds in [0, 15]");
       o.t_adv_s = v;
+      o.t_adv_given = true;
     } else if (flag == "--behavior" || flag == "--behaviour") {
       if (!parse_behaviour(value, o.behaviour)) return need("cooperative, distracted, aggressive or replay");
     } else if (flag == "--seed") {
@@ -131,6 +137,10 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       return false;
     }
     ++a;
+  }
+  if (scenario_given && !o.scenario_file.empty()) {
+    error = "give --scenario NAME or --scenario-file FILE.json, not both";
+    return false;
   }
   if (o.behaviour == Behaviour::replay && o.replay_file.empty() && !o.campaign) {
     error = "--behavior replay needs --replay FILE.csv (lines t,x,y,v)";

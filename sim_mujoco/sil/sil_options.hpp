@@ -11,7 +11,9 @@ namespace vigil::sim {
 
 struct SilOptions {
   std::string scenario = "oncoming";  // oncoming | intersection
+  std::string scenario_file;          // a vigil.scenario/1 file instead of --scenario
   double t_adv_s = 2.5;
+  bool t_adv_given = false;  // a scenario file's own t_adv_s holds unless --t-adv is given
   Behaviour behaviour = Behaviour::distracted;
   std::uint64_t seed = 1;
   double duration_s = 15.0;

@@ -15,6 +15,7 @@
 #include "hal/software_watchdog.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
+#include "planner/tools/scenario_file.hpp"
 #include "sim_mujoco/sil/recording_telemetry.hpp"
 #include "sim_mujoco/sil/sil_metrics.hpp"
 #include "sim_mujoco/sil/sim_hal.hpp"
@@ -79,6 +80,19 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     std::fprintf(stderr, "vigil-sil: cannot build the MuJoCo world: %s\n", error.c_str());
     return 2;
   }
+  // The MuJoCo car is compiled with one wheelbase; a file may give the
+  // planner's model another, which the simulated car then does not have.
+  int car_index = 0;
+  planner::static_for<P::N>([&](auto I) {
+    if constexpr (P::has_steering[I]) {
+      const double planned = double(std::get<I>(spec.models).wheelbase_m);
+      const int car = car_index++;
+      if (std::fabs(planned - world->wheelbase_m(car)) > 1e-9)
+        std::fprintf(stderr, "vigil-sil: note: %s's planned wheelbase %.3f m differs from the "
+                             "simulated car's %.3f m\n",
+                     world->car_name(car).c_str(), planned, world->wheelbase_m(car));
+    }
+  });
   std::vector<ReplaySample> replay;
   if (o.behaviour == Behaviour::replay && !load_replay(o.replay_file, replay, error)) {
     std::fprintf(stderr, "vigil-sil: %s\n", error.c_str());
@@ -191,6 +205,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   const hal::LoopCounters& k = loop.counters();
   json summary;
   summary["scenario"] = o.scenario;
+  if (!o.scenario_file.empty()) summary["scenario_file"] = o.scenario_file;
   summary["t_adv_s"] = o.t_adv_s;
   summary["behavior"] = to_string(o.behaviour);
   summary["seed"] = o.seed;
@@ -247,6 +262,27 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
 firmware::PlannerLoop<planner::scenario::OncomingSpec<double, 150>> g_oncoming;
 firmware::PlannerLoop<planner::scenario::IntersectionSpec<double, 150>> g_intersection;
 
+// A scenario file of one of the compiled games, checked before anything is
+// written; the file's t_adv_s holds unless --t-adv was given.
+int run_file(const SilOptions& o, const std::string& models_dir) {
+  tools::Scenario file;  // the specs' names point into it for the whole run
+  std::string why = tools::read_scenario_file(o.scenario_file, file);
+  SilOptions run_options = o;
+  run_options.scenario = file.game;
+  if (!o.t_adv_given) run_options.t_adv_s = file.t_adv_s;
+  if (why.empty() && file.game == "intersection") {
+    planner::scenario::IntersectionSpec<double, 150> spec;
+    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    if (why.empty()) return run(run_options, spec, models_dir, g_intersection);
+  } else if (why.empty()) {
+    planner::scenario::OncomingSpec<double, 150> spec;
+    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    if (why.empty()) return run(run_options, spec, models_dir, g_oncoming);
+  }
+  std::fprintf(stderr, "vigil-sil: scenario file %s: %s\n", o.scenario_file.c_str(), why.c_str());
+  return 2;
+}
+
 }  // namespace
 
 int run_sil(const SilOptions& o, const std::string& models_dir) {
@@ -255,6 +291,7 @@ int run_sil(const SilOptions& o, const std::string& models_dir) {
                  "vigil-sil: --telemetry needs the Cyclone DDS link (issue 5), not built yet\n");
     return 2;
   }
+  if (!o.scenario_file.empty()) return run_file(o, models_dir);
   const int steps = planner::steps_before(o.t_adv_s, 0.1);
   if (o.scenario == "intersection")
     return run(o, planner::scenario::intersection<double, 150>(steps), models_dir, g_intersection);
