@@ -27,3 +27,49 @@ vigil_solve_rejects(t-adv-beyond-horizon "bad_window" --scenario oncoming --t-ad
 vigil_solve_rejects(steps "--steps must be 100 or 150" --scenario oncoming --t-adv 1 --steps 120 --out x.json)
 vigil_solve_rejects(missing-warm-file "cannot open warm-start file" --scenario oncoming --t-adv 0 --warm-start /nonexistent.json --out ${out}/x.json)
 vigil_solve_rejects(unknown-option "unknown option --fast" --fast 1)
+
+# Scenario files (README "Scenario files"). The checked-in files are what
+# --dump-scenario writes (they never drift from the headers); a file solves
+# number for number like its built-in; an edited file changes the plan; a
+# bad file is exit code 2, a message naming the JSON path, and no output.
+set(scenarios ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios)
+set(compare "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_solutions.py")
+set(edit "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/support/edit_json.py")
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+foreach(game oncoming intersection)
+  add_test(NAME vigil-solve.dump-scenario-${game}-is-the-checked-in-file
+    COMMAND sh -c "'${solve}' --dump-scenario ${game} --out '${out}/dump-${game}.json' && cmp '${out}/dump-${game}.json' '${scenarios}/${game}.json'")
+  set_tests_properties(vigil-solve.dump-scenario-${game}-is-the-checked-in-file PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME vigil-solve.oncoming-scenario-file-solves-like-the-builtin
+  COMMAND sh -c "'${solve}' --scenario oncoming --t-adv 2.5 --max-iterations 20 --out '${out}/on-builtin.json' && '${solve}' --scenario-file '${scenarios}/oncoming.json' --max-iterations 20 --out '${out}/on-file.json' && ${compare} same '${out}/on-builtin.json' '${out}/on-file.json' && ${check} '${out}/on-file.json'")
+add_test(NAME vigil-solve.intersection-scenario-file-solves-like-the-builtin
+  COMMAND sh -c "'${solve}' --scenario intersection --t-adv 0.5 --steps 100 --max-iterations 10 --out '${out}/in-builtin.json' && '${solve}' --scenario-file '${scenarios}/intersection.json' --t-adv 0.5 --steps 100 --max-iterations 10 --out '${out}/in-file.json' && ${compare} same '${out}/in-builtin.json' '${out}/in-file.json'")
+# The oncoming car's lane moved 1.5 m outward, and the ego starting 5 m further back.
+add_test(NAME vigil-solve.edited-scenario-file-changes-the-plan
+  COMMAND sh -c "${edit} '${scenarios}/oncoming.json' '${out}/on-edited-scenario.json' 'players.1.lane.points_m=[[-3.0,1000.0],[-3.0,-1000.0]]' 'players.0.x0.1=-20.0' && '${solve}' --scenario-file '${out}/on-edited-scenario.json' --t-adv 0 --max-iterations 20 --out '${out}/on-edited.json' && '${solve}' --scenario oncoming --t-adv 0 --max-iterations 20 --out '${out}/on-unedited.json' && ${compare} differ '${out}/on-unedited.json' '${out}/on-edited.json' && /usr/bin/python3 -c \"import json,sys; x=json.load(open('${out}/on-edited.json'))['x'][0]; sys.exit(0 if x[1] == -20.0 else 'x0 p_y is %r, not -20' % x[1])\"")
+set_tests_properties(vigil-solve.oncoming-scenario-file-solves-like-the-builtin
+  vigil-solve.intersection-scenario-file-solves-like-the-builtin
+  vigil-solve.edited-scenario-file-changes-the-plan PROPERTIES LABELS solver)
+
+# scenario_rejects(NAME REGEX EDIT...): the oncoming file with the edits is
+# refused with the message, and no solution file appears.
+function(scenario_rejects name regex)
+  set(bad ${out}/bad-${name}.json)
+  set(edits "")
+  foreach(e ${ARGN})
+    string(APPEND edits " '${e}'")
+  endforeach()
+  add_test(NAME vigil-solve.scenario-file-rejects-${name}
+    COMMAND sh -c "rm -f '${out}/bad-${name}-solution.json' && ${edit} '${scenarios}/oncoming.json' '${bad}'${edits} && '${expect_failure}' --status 2 '${regex}' '${solve}' --scenario-file '${bad}' --out '${out}/bad-${name}-solution.json' && test ! -e '${out}/bad-${name}-solution.json'")
+  set_tests_properties(vigil-solve.scenario-file-rejects-${name} PROPERTIES LABELS unit)
+endfunction()
+scenario_rejects(misspelt-field "scenario file .*: players\\[1\\]\\.terms\\[0\\]: unknown field \"wieght\"" "players.1.terms.0.weight>wieght")
+scenario_rejects(negative-weight "players\\[1\\]\\.terms\\[1\\]\\.weight: must be >= 0, got -5" "players.1.terms.1.weight=-5")
+scenario_rejects(game-mismatch "players: the intersection game has 3 players" "game=\"intersection\"")
+scenario_rejects(t-adv-beyond-horizon "rejected the game \\(bad_window\\)" "t_adv_s=16")
+vigil_solve_rejects(missing-scenario-file "cannot open the file" --scenario-file /nonexistent.json --out ${out}/x.json)
+vigil_solve_rejects(scenario-and-file "give one of --scenario, --scenario-file" --scenario oncoming --scenario-file ${scenarios}/oncoming.json --t-adv 0 --out ${out}/x.json)
+add_test(NAME vigil-solve.scenario-file-rejects-not-json
+  COMMAND sh -c "printf '{\\n \"game\": \"oncoming\",\\n}\\n' > '${out}/not-json.json' && '${expect_failure}' --status 2 'not valid JSON \\(byte [0-9]+\\): parse error at line 3, column 1' '${solve}' --scenario-file '${out}/not-json.json' --out '${out}/x.json'")
+set_tests_properties(vigil-solve.scenario-file-rejects-not-json PROPERTIES LABELS unit)

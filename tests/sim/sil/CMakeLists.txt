@@ -8,6 +8,7 @@ set(sil $<TARGET_FILE:vigil-sil>)
 set(check "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sil.py")
 set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(quiet "--no-plots --quiet")
+set(edit "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/support/edit_json.py")
 
 # sil_test(NAME STEP...): shell steps (strings), joined by "&&": the first
 # failing step fails the test.
@@ -62,6 +63,27 @@ sil_test(sil-injected-faults-are-rejected
   "${check} expect ${runs}/faults collision eq false"
   "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
   "${check} finite ${runs}/faults")
+
+# Scenario files: the checked-in oncoming file, at its own t_adv_s, runs
+# exactly like the built-in oncoming scenario, and an edited file (the
+# oncoming car 10 m further away, its lane 1.5 m further out) changes the
+# run. 2 s runs; the edited pair at T_adv = 0, where solves are quick.
+set(scenarios ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios)
+set(short "--behavior distracted --seed 1 --duration 2 ${quiet}")
+sil_test(sil-scenario-file-runs-like-the-builtin
+  "rm -rf ${runs}/file-oncoming"
+  "${sil} --scenario-file ${scenarios}/oncoming.json ${short} --out ${runs}/file-oncoming"
+  "${check} expect ${runs}/file-oncoming cycles eq 20"
+  "${check} expect ${runs}/file-oncoming scenario_file in ${scenarios}/oncoming.json"
+  "${check} expect ${runs}/file-oncoming t_adv_s eq 2.5"
+  "${sil} --scenario oncoming --t-adv 2.5 ${short} --out ${runs}/builtin-oncoming"
+  "${check} same ${runs}/file-oncoming ${runs}/builtin-oncoming")
+sil_test(sil-edited-scenario-file-changes-the-run
+  "${edit} ${scenarios}/oncoming.json ${runs}/edited-oncoming.json 'players.1.x0.1=25.0' 'players.1.lane.points_m=[[-3.0,1000.0],[-3.0,-1000.0]]'"
+  "${sil} --scenario-file ${runs}/edited-oncoming.json --t-adv 0 ${short} --out ${runs}/file-edited"
+  "${sil} --scenario oncoming --t-adv 0 ${short} --out ${runs}/builtin-unedited"
+  "${check} expect ${runs}/file-edited lanes.1.0.0 eq -3.0"
+  "${check} differ ${runs}/file-edited ${runs}/builtin-unedited")
 endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
@@ -81,3 +103,15 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
             --out ${runs}/bad)
   set_tests_properties(sil-rejects${id} PROPERTIES LABELS sim)
 endforeach()
+
+# A bad scenario file: exit code 2, the JSON path and the problem on
+# stderr, and no output folder.
+sil_test(sil-rejects-bad-scenario-file
+  "rm -rf ${runs}/bad-file"
+  "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/bad-oncoming.json 'players.1.terms.0.weight>wieght'"
+  "${expect_failure} --status 2 'scenario file .*: players\\[1\\]\\.terms\\[0\\]: unknown field \"wieght\"' ${sil} --scenario-file ${runs}/bad-oncoming.json ${quiet} --out ${runs}/bad-file"
+  "test ! -e ${runs}/bad-file")
+sil_test(sil-rejects-missing-scenario-file
+  "${expect_failure} --status 2 'scenario file /nonexistent.json: cannot open the file' ${sil} --scenario-file /nonexistent.json ${quiet} --out ${runs}/bad-missing")
+sil_test(sil-rejects-scenario-and-scenario-file
+  "${expect_failure} --status 2 'not both' ${sil} --scenario oncoming --scenario-file ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${quiet} --out ${runs}/bad-both")

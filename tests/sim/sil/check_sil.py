@@ -2,6 +2,7 @@
 """Checks on vigil-sil output directories (tests/sim/sil).
 
   check_sil.py same RUN_A RUN_B         logs identical except wall-clock solve times
+  check_sil.py differ RUN_A RUN_B       logs of equal length whose agents' states differ
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
   check_sil.py finite RUN               every logged state and command is finite
@@ -30,12 +31,20 @@ def main(argv):
                 sys.exit(f"logs differ at line {i + 1}:\n{x}\n{y}")
         print(f"identical: {len(a)} lines")
         return
+    if len(argv) >= 4 and argv[1] == "differ":
+        a, b = load_log(argv[2]), load_log(argv[3])
+        if len(a) != len(b):
+            sys.exit(f"logs differ in length: {len(a)} vs {len(b)}")
+        if all(x["agents"] == y["agents"] for x, y in zip(a, b)):
+            sys.exit(f"the agents' states are identical in all {len(a)} lines")
+        print(f"the agents' states differ ({len(a)} lines)")
+        return
     if len(argv) == 6 and argv[1] == "expect":
         s = json.load(open(f"{argv[2]}/summary.json"))
         key, op, want = argv[3], argv[4], argv[5]
         have = s
         for part in key.split("."):
-            have = have[part]
+            have = have[int(part)] if isinstance(have, list) else have[part]
         if op == "in":
             ok = str(have) in want.split(",")
         else:
