@@ -79,6 +79,7 @@ sil_test(sil-scenario-file-runs-like-the-builtin
   "${sil} --scenario oncoming --t-adv 2.5 ${short} --out ${runs}/builtin-oncoming"
   "${check} same ${runs}/file-oncoming ${runs}/builtin-oncoming")
 sil_test(sil-edited-scenario-file-changes-the-run
+  "mkdir -p ${runs}"
   "${edit} ${scenarios}/oncoming.json ${runs}/edited-oncoming.json 'players.1.x0.1=25.0' 'players.1.lane.points_m=[[-3.0,1000.0],[-3.0,-1000.0]]'"
   "${sil} --scenario-file ${runs}/edited-oncoming.json --t-adv 0 ${short} --out ${runs}/file-edited"
   "${sil} --scenario oncoming --t-adv 0 ${short} --out ${runs}/builtin-unedited"
@@ -108,6 +109,7 @@ endforeach()
 # stderr, and no output folder.
 sil_test(sil-rejects-bad-scenario-file
   "rm -rf ${runs}/bad-file"
+  "mkdir -p ${runs}"
   "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/bad-oncoming.json 'players.1.terms.0.weight>wieght'"
   "${expect_failure} --status 2 'scenario file .*: players\\[1\\]\\.terms\\[0\\]: unknown field \"wieght\"' ${sil} --scenario-file ${runs}/bad-oncoming.json ${quiet} --out ${runs}/bad-file"
   "test ! -e ${runs}/bad-file")
