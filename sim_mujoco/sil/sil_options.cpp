@@ -29,12 +29,9 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
 }  // namespace
 
 const char* sil_usage() {
-  return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv S]
-"
-         "                [--behavior cooperative|distracted|aggressive|replay]
-"
-         "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] [--replay FILE.csv]
-"
+  return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv S]\n"
+         "                [--behavior cooperative|distracted|aggressive|replay]\n"
+         "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] [--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
          "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list 0,1,2.5,4]\n"
