@@ -62,22 +62,30 @@ int main(int argc, char** argv) {
   bool telemetry = false;
   long domain = -1;
   int rt_priority = 0;
+  bool encounter = false;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--telemetry") == 0) {
       telemetry = true;
     } else if (std::strcmp(argv[a], "--seconds") == 0 && a + 1 < argc) {
       seconds = std::atof(argv[++a]);
+    } else if (std::strcmp(argv[a], "--encounter") == 0) {
+      encounter = true;
     } else if (std::strcmp(argv[a], "--rt") == 0 && a + 1 < argc) {
       rt_priority = std::atoi(argv[++a]);
     } else if (std::strcmp(argv[a], "--domain") == 0 && a + 1 < argc) {
       domain = std::atol(argv[++a]);
     } else {
-      std::fprintf(stderr, "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--telemetry [--domain N]]\n");
+      std::fprintf(stderr, "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--encounter] [--telemetry [--domain N]]\n");
       return 2;
     }
   }
   Spec spec = vigil::planner::scenario::oncoming<double, 150>(0);
   spec.dt_s = 0.01;  // one planner step per 10 ms cycle: 100 Hz replanning and status
+  // The other car 1 km ahead: the same warm re-solve every cycle in both
+  // runs, so the ratio measures telemetry, not where the encounter left
+  // the loop (an encounter can end one run in SAFE_STOP, where cycles stop
+  // solving, and not the other). --encounter keeps the 30 m start.
+  if (!encounter) spec.x0(7) = 1000.0;
   vigil::firmware::LoopConfig cfg;
   cfg.replan_period_us = 10000;
   cfg.command_period_us = 1000;
