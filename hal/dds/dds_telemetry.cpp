@@ -10,12 +10,8 @@ namespace vigil::hal::dds {
 
 bool DdsTelemetry::start(std::uint32_t domain, std::string& error) {
   stop();
-  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
-  if (p < 0) {
-    error = std::string("cannot join DDS domain: ") + dds_strretcode(p) +
-            " (check CYCLONEDDS_URI and the domain id)";
-    return false;
-  }
+  const dds_entity_t p = join_domain(domain, error);
+  if (p < 0) return false;
   participant_ = p;
   for (int t = 0; t < kTopics; ++t) {
     const TopicInfo& info = topic_info(Topic(t));

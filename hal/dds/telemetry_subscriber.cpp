@@ -34,12 +34,8 @@ TelemetrySubscriber::~TelemetrySubscriber() {
 }
 
 bool TelemetrySubscriber::start(std::uint32_t domain, std::string& error) {
-  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
-  if (p < 0) {
-    error = std::string("cannot join DDS domain: ") + dds_strretcode(p) +
-            " (check CYCLONEDDS_URI and the domain id)";
-    return false;
-  }
+  const dds_entity_t p = join_domain(domain, error);
+  if (p < 0) return false;
   participant_ = p;
   waitset_ = dds_create_waitset(p);
   for (int t = 0; t < kTopics; ++t) {

@@ -63,4 +63,12 @@ bool resolve_domain(long flag_value, std::uint32_t& domain, const char*& error) 
   return true;
 }
 
+dds_entity_t join_domain(std::uint32_t domain, std::string& error) {
+  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
+  if (p < 0)
+    error = std::string("cannot join DDS domain: ") + dds_strretcode(p) +
+            " (check CYCLONEDDS_URI and the domain id)";
+  return p;
+}
+
 }  // namespace vigil::hal::dds

@@ -7,6 +7,7 @@
 //   plans, states:  best-effort, volatile, keep-last 1: only the newest
 //                   matters, and losing one costs nothing.
 #include <cstdint>
+#include <string>
 
 #include "dds/dds.h"
 
@@ -28,6 +29,10 @@ const TopicInfo& topic_info(Topic t);
 // dds_create_* results; the caller deletes the QoS.
 dds_qos_t* writer_qos(Topic t);
 dds_qos_t* reader_qos(Topic t);
+
+// A participant on the domain, or < 0 with the reason in error (both the
+// link and its subscribers say the same thing when DDS cannot start).
+dds_entity_t join_domain(std::uint32_t domain, std::string& error);
 
 // Domain to join: the flag's value when given (>= 0), else $VIGIL_DDS_DOMAIN,
 // else the one CYCLONEDDS_URI's configuration names (DDS_DOMAIN_DEFAULT, 0
