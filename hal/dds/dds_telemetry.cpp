@@ -59,41 +59,36 @@ void DdsTelemetry::note_write(int rc) {
   }
 }
 
+namespace {
+
+// Every frame one ring holds, converted to its IDL type and written; true
+// when there was any. `written` counts the successful writes (may be null).
+template <typename Message, typename Frame, std::size_t N, typename Note>
+bool drain(SpscRing<Frame, N>& ring, dds_entity_t writer, std::atomic<std::uint64_t>* written,
+           Note&& note_write) {
+  bool any = false;
+  Frame f;
+  while (ring.try_pop(f)) {
+    Message m{};
+    to_message(f, m);
+    const int rc = dds_write(writer, &m);
+    note_write(rc);
+    if (rc >= 0 && written != nullptr) written->fetch_add(1, std::memory_order_acq_rel);
+    any = true;
+  }
+  return any;
+}
+
+}  // namespace
+
 // One pass over the rings; true when anything was written.
 bool DdsTelemetry::drain_once() {
-  bool wrote = false;
-  StatusFrame s;
-  while (status_.try_pop(s)) {
-    vigil_telemetry_PlannerStatus m{};
-    to_message(s, m);
-    const int rc = dds_write(writer_[int(Topic::status)], &m);
-    note_write(rc);
-    if (rc >= 0) status_written_.fetch_add(1, std::memory_order_acq_rel);
-    wrote = true;
-  }
-  EventFrame e;
-  while (events_.try_pop(e)) {
-    vigil_telemetry_Event m{};
-    to_message(e, m);
-    const int rc = dds_write(writer_[int(Topic::events)], &m);
-    note_write(rc);
-    if (rc >= 0) events_written_.fetch_add(1, std::memory_order_acq_rel);
-    wrote = true;
-  }
-  TrajectoryFrame p;
-  while (plans_.try_pop(p)) {
-    vigil_telemetry_PlannedTrajectory m{};
-    to_message(p, m);
-    note_write(dds_write(writer_[int(Topic::plans)], &m));
-    wrote = true;
-  }
-  StatesFrame x;
-  while (states_.try_pop(x)) {
-    vigil_telemetry_VehicleState m{};
-    to_message(x, m);
-    note_write(dds_write(writer_[int(Topic::states)], &m));
-    wrote = true;
-  }
+  const auto note = [this](int rc) { note_write(rc); };
+  bool wrote = drain<vigil_telemetry_PlannerStatus>(status_, writer_[int(Topic::status)],
+                                                    &status_written_, note);
+  wrote |= drain<vigil_telemetry_Event>(events_, writer_[int(Topic::events)], &events_written_, note);
+  wrote |= drain<vigil_telemetry_PlannedTrajectory>(plans_, writer_[int(Topic::plans)], nullptr, note);
+  wrote |= drain<vigil_telemetry_VehicleState>(states_, writer_[int(Topic::states)], nullptr, note);
   return wrote;
 }
 
