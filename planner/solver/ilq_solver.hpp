@@ -270,12 +270,17 @@ class IlqSolver {
       } else {
         stalled_before = false;
       }
-      if (inner == Inner::converged && v.max <= opt.tol_constraint) {
-        if (tol_inner <= opt.tol_x) {
+      // Feasible: polish at the same multipliers, also when the inner budget
+      // ran out first. Updating them here only moves the iterate off the
+      // point it is settling on: at mu = 1e6 a row met to 5e-4 would shift
+      // its multiplier by 500 (intersection, T_adv = 0, never settled so).
+      if (v.max <= opt.tol_constraint &&
+          (inner == Inner::converged || inner == Inner::budget)) {
+        if (inner == Inner::converged && tol_inner <= opt.tol_x) {
           status = SolveStatus::converged;
           break;
         }
-        tol_inner = opt.tol_x;  // feasible: polish at the same multipliers
+        tol_inner = opt.tol_x;
         continue;
       }
       tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));

@@ -2,10 +2,10 @@
 //
 // All three points are feasible: the ego can keep 6 m from the pedestrian
 // and the left-turner by moving to the edge of its lane and adjusting speed.
-// At 0.5 s the solver converges. At 0 s and 1 s it reaches a plan that meets
-// every constraint to 6e-4 m and 3e-6 m but its trajectory keeps moving by
-// more than tol_x between iterations until the budget runs out (status
-// "max_iterations"); those are disabled tests stating the required result.
+// At 0 s and 0.5 s the solver converges. At 1 s it reaches a plan that meets
+// every constraint to 1e-4 m but its trajectory keeps moving by about
+// 1.7e-3 per iteration, above tol_x, until the budget runs out (status
+// "max_iterations"); that is a disabled test stating the required result.
 #include "planner/scenarios/intersection.hpp"
 #include "sweep_expectations.hpp"
 
@@ -21,9 +21,12 @@ const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
   return Solver::solve(spec, ws, SolverOptions<double>{});
 }
 
-TEST(IntersectionSweep, DISABLED_TAdv0Converges) {
+TEST(IntersectionSweep, TAdv0ConvergesKeepingSixMetres) {
   static Solver::WS ws;
-  vigil::test::expect_status(solve_at(0.0, ws), SolveStatus::converged);
+  const auto& st = solve_at(0.0, ws);
+  vigil::test::expect_status(st, SolveStatus::converged);
+  vigil::test::expect_finite<Spec>(ws);
+  EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
 TEST(IntersectionSweep, TAdv0p5ConvergesKeepingSixMetres) {
