@@ -151,8 +151,9 @@ class IlqSolver {
   // recomputed at the same point. Full steps relax the damping again.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
-                           Scalar& merit0, Scalar tol_x) {
+                           Scalar& merit0, Scalar tol_x, bool polishing = false) {
     Stats& st = ws.stats;
+    Scalar eta_cap = Scalar(1), last_change = Scalar(0);
     for (int it = 0; it < opt.max_inner_iterations; ++it) {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
       if (deadline.expired()) return Inner::deadline;
@@ -172,7 +173,7 @@ class IlqSolver {
           if (!again.finite) return Inner::diverged;
           merit0 = again.merit;
         }
-        eta = Scalar(1);
+        eta = eta_cap;
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
           if (h > 0) ++st.backtracks;
           if (deadline.expired()) return Inner::deadline;
@@ -185,6 +186,14 @@ class IlqSolver {
         }
       }
       if (!accepted) return Inner::stalled;
+      // Polishing a feasible point, the multipliers are fixed and so is the
+      // map x -> G(x) being iterated. A change that no longer shrinks is an
+      // oscillation about its fixed point (intersection, T_adv = 1: 1.7e-3
+      // per iteration for 50 iterations); the relaxed step x + eta (G(x) - x)
+      // has the same fixed point and damps it.
+      if (polishing && it > 0 && change > Scalar(0.98) * last_change)
+        eta_cap = std::max(eta_cap * Scalar(0.5), Scalar(0.125));
+      last_change = change;
       if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
       if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
       swap_trajectories(ws.solution, ws.candidate);
@@ -229,6 +238,7 @@ class IlqSolver {
     // solve before success is held to tol_x.
     Scalar tol_inner = opt.tol_x_loose;
     bool stalled_before = false;
+    bool polishing = false;
     for (int outer = 0;; ++outer) {
       // The LQ step at the solution under this outer iteration's multipliers.
       const Sweep start = sweep_solution(spec, ws);
@@ -237,7 +247,7 @@ class IlqSolver {
         break;
       }
       Scalar merit0 = start.merit;
-      const Inner inner = inner_solve(spec, ws, opt, deadline, merit0, tol_inner);
+      const Inner inner = inner_solve(spec, ws, opt, deadline, merit0, tol_inner, polishing);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
       keep_if_best(ws, v.max);
       if (inner == Inner::deadline) {
@@ -281,8 +291,10 @@ class IlqSolver {
           break;
         }
         tol_inner = opt.tol_x;
+        polishing = true;
         continue;
       }
+      polishing = false;
       tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));
       // At the cap, a row still violated cannot be pushed further.
       if ((capped && inner != Inner::budget) || outer + 1 >= opt.max_outer_iterations) {

@@ -1,11 +1,8 @@
 // scenarios.md §2 at every sweep T_adv {0, 0.5, 1} s, K = 150.
 //
 // All three points are feasible: the ego can keep 6 m from the pedestrian
-// and the left-turner by moving to the edge of its lane and adjusting speed.
-// At 0 s and 0.5 s the solver converges. At 1 s it reaches a plan that meets
-// every constraint to 1e-4 m but its trajectory keeps moving by about
-// 1.7e-3 per iteration, above tol_x, until the budget runs out (status
-// "max_iterations"); that is a disabled test stating the required result.
+// and the left-turner by moving to the edge of its lane and adjusting speed,
+// and the solver converges at each.
 #include "planner/scenarios/intersection.hpp"
 #include "sweep_expectations.hpp"
 
@@ -37,9 +34,12 @@ TEST(IntersectionSweep, TAdv0p5ConvergesKeepingSixMetres) {
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
-TEST(IntersectionSweep, DISABLED_TAdv1Converges) {
+TEST(IntersectionSweep, TAdv1ConvergesKeepingSixMetres) {
   static Solver::WS ws;
-  vigil::test::expect_status(solve_at(1.0, ws), SolveStatus::converged);
+  const auto& st = solve_at(1.0, ws);
+  vigil::test::expect_status(st, SolveStatus::converged);
+  vigil::test::expect_finite<Spec>(ws);
+  EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
 // The paper: with a longer adversarial window the ego accelerates to clear
