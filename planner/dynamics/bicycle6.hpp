@@ -43,10 +43,11 @@ struct Bicycle6 {
   }
 
   // f_x M for any M with kStates rows, using the 7 non-zeros of f_x.
+  // The result keeps M's storage order (row-major M: contiguous rows).
   template <typename Derived>
-  Eigen::Matrix<Scalar, kStates, Derived::ColsAtCompileTime> times_jacobian(
-      const Partials& p, const Eigen::MatrixBase<Derived>& M) const {
-    Eigen::Matrix<Scalar, kStates, Derived::ColsAtCompileTime> out;
+  typename Derived::PlainObject times_jacobian(const Partials& p,
+                                               const Eigen::MatrixBase<Derived>& M) const {
+    typename Derived::PlainObject out;
     const Scalar sec2 = Scalar(1) + p.tan_phi * p.tan_phi;
     out.row(0) = (p.v * p.cos_theta) * M.row(2) + p.sin_theta * M.row(3);
     out.row(1) = (-p.v * p.sin_theta) * M.row(2) + p.cos_theta * M.row(3);

@@ -42,9 +42,12 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
 
   // RK4 stages with the chain rule carried on the joint Jacobian
   // D_s = d k_s / d(x, u) (n x (n+m)):  D_s = f_x(x_s) (E + c_s D_{s-1}) + [0 f_u],
-  // E = [I 0]. f_x is applied through the model's sparse product.
+  // E = [I 0]. f_x is applied through the model's sparse product, which
+  // combines rows: row-major storage keeps each row one contiguous run of
+  // n+m scalars, so those combinations vectorise (column-major, every row
+  // access is strided; the Jacobian took about twice the instructions).
   constexpr int n = Model::kStates, m = Model::kControls;
-  using Joint = Eigen::Matrix<Scalar, n, n + m>;
+  using Joint = Eigen::Matrix<Scalar, n, n + m, Eigen::RowMajor>;
   const Scalar half = Scalar(0.5) * h_s;
   typename Model::Partials p1{}, p2{}, p3{}, p4{};
   typename Model::Partials* const no = nullptr;
@@ -58,15 +61,31 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
   x_next = x + (h_s / Scalar(6)) * (k1 + Scalar(2) * k2 + Scalar(2) * k3 + k4);
   if (!jac) return;
 
-  Joint E = Joint::Zero();
-  E.template leftCols<n>().setIdentity();
-  Joint Fu = Joint::Zero();
-  Fu.template rightCols<m>() = fu;
-  const Joint d1 = model.times_jacobian(p1, E) + Fu;
-  const Joint d2 = model.times_jacobian(p2, E + half * d1) + Fu;
-  const Joint d3 = model.times_jacobian(p3, E + half * d2) + Fu;
-  const Joint d4 = model.times_jacobian(p4, E + h_s * d3) + Fu;
-  const Joint sum = (h_s / Scalar(6)) * (d1 + Scalar(2) * (d2 + d3) + d4);
+  // E + c D in place of D: c D plus the identity on the diagonal of the
+  // state columns (the same sum as E + c D, so the same rounding).
+  const auto lift = [](Scalar c, Joint& d) {
+    d *= c;
+    d.template leftCols<n>().diagonal().array() += Scalar(1);
+  };
+  const auto stage = [&](const typename Model::Partials& p, Joint& d) {
+    d = model.times_jacobian(p, d);
+    d.template rightCols<m>() += fu;
+  };
+  Joint d = Joint::Zero();
+  d.template leftCols<n>().setIdentity();
+  stage(p1, d);
+  Joint sum = d;
+  lift(half, d);
+  stage(p2, d);
+  Joint mid = d;
+  lift(half, d);
+  stage(p3, d);
+  mid += d;
+  sum += Scalar(2) * mid;
+  lift(h_s, d);
+  stage(p4, d);
+  sum += d;
+  sum *= h_s / Scalar(6);
   *A = StateJacobian::Identity() + sum.template leftCols<n>();
   *B = sum.template rightCols<m>();
 }
