@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "planner/core/static_for.hpp"
+#include "planner/lq/column_product.hpp"
 #include "planner/lq/lq_game.hpp"
 #include "planner/lq/small_lu.hpp"
 
@@ -89,7 +90,7 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
     Eigen::Matrix<Scalar, n + mi, n> H, G;
     H.template topRows<n>() = F;
     H.template bottomRows<mi>() = Pi;
-    G.template topRows<n>() = V.Z[i].lazyProduct(F);
+    column_product(V.Z[i], F, G.template topRows<n>());
     G.template bottomRows<mi>() = Ri.asDiagonal() * Pi;
     Eigen::Matrix<Scalar, n, n> Znew = quad.Q[i];
     Znew.template triangularView<Eigen::Upper>() += H.transpose().lazyProduct(G);
