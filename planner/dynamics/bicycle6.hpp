@@ -13,6 +13,11 @@ struct Bicycle6 {
   using Scalar = Scalar_;
   static constexpr int kStates = 6;
   static constexpr int kControls = 2;
+  // Structure of f_x that the RK4 Jacobian exploits: rows kJacobianRows..
+  // are zero, and f does not depend on the states before kFirstActiveState
+  // (the position p_x, p_y).
+  static constexpr int kJacobianRows = 4;
+  static constexpr int kFirstActiveState = 2;
   static constexpr bool kHasSteering = true;
   static constexpr int kSteeringIndex = 4;
   static constexpr const char* kName = "bicycle6";

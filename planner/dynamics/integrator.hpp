@@ -43,11 +43,20 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
   // RK4 stages with the chain rule carried on the joint Jacobian
   // D_s = d k_s / d(x, u) (n x (n+m)):  D_s = f_x(x_s) (E + c_s D_{s-1}) + [0 f_u],
   // E = [I 0]. f_x is applied through the model's sparse product, which
-  // combines rows: row-major storage keeps each row one contiguous run of
-  // n+m scalars, so those combinations vectorise (column-major, every row
-  // access is strided; the Jacobian took about twice the instructions).
+  // combines rows: row-major storage keeps each row one contiguous run, so
+  // those combinations vectorise (column-major, every row access is strided).
+  //
+  // Only a block of D_s is carried: f_x is zero below row kJacobianRows, so
+  // those rows of D_s are f_u's for every stage, and f does not depend on
+  // the states before kFirstActiveState (the position), so those columns of
+  // D_s are zero. The entries dropped are exact zeros and constants, and the
+  // rest go through the same sums as the full matrices: the same bits.
   constexpr int n = Model::kStates, m = Model::kControls;
-  using Joint = Eigen::Matrix<Scalar, n, n + m, Eigen::RowMajor>;
+  constexpr int r = Model::kJacobianRows, c0 = Model::kFirstActiveState, w = n + m - c0;
+  static_assert(r >= 1 && r <= n && c0 >= 0 && c0 < n, "model's Jacobian structure");
+  using Lifted = Eigen::Matrix<Scalar, n, w, Eigen::RowMajor>;     // E + c D, columns c0..
+  using Active = Eigen::Matrix<Scalar, r, w, Eigen::RowMajor>;     // D, rows 0..r-1, columns c0..
+  using Fixed = Eigen::Matrix<Scalar, n - r, w, Eigen::RowMajor>;  // D, rows r.., every stage
   const Scalar half = Scalar(0.5) * h_s;
   typename Model::Partials p1{}, p2{}, p3{}, p4{};
   typename Model::Partials* const no = nullptr;
@@ -61,33 +70,40 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
   x_next = x + (h_s / Scalar(6)) * (k1 + Scalar(2) * k2 + Scalar(2) * k3 + k4);
   if (!jac) return;
 
-  // E + c D in place of D: c D plus the identity on the diagonal of the
-  // state columns (the same sum as E + c D, so the same rounding).
-  const auto lift = [](Scalar c, Joint& d) {
-    d *= c;
-    d.template leftCols<n>().diagonal().array() += Scalar(1);
+  Fixed fixed = Fixed::Zero();
+  fixed.template rightCols<m>() = fu.template bottomRows<n - r>();
+  // E + c D: c D plus the identity in the state columns (the same sum as
+  // E + c D, so the same rounding).
+  const auto lift = [&](Scalar c, const Active& d) {
+    Lifted M;
+    M.template topRows<r>() = c * d;
+    M.template bottomRows<n - r>() = c * fixed;
+    for (int s = c0; s < n; ++s) M(s, s - c0) += Scalar(1);
+    return M;
   };
-  const auto stage = [&](const typename Model::Partials& p, Joint& d) {
-    d = model.times_jacobian(p, d);
-    d.template rightCols<m>() += fu;
+  const auto stage = [&](const typename Model::Partials& p, const Lifted& M) {
+    Active d = model.times_jacobian(p, M).template topRows<r>();
+    d.template rightCols<m>() += fu.template topRows<r>();
+    return d;
   };
-  Joint d = Joint::Zero();
-  d.template leftCols<n>().setIdentity();
-  stage(p1, d);
-  Joint sum = d;
-  lift(half, d);
-  stage(p2, d);
-  Joint mid = d;
-  lift(half, d);
-  stage(p3, d);
+  Lifted E = Lifted::Zero();
+  for (int s = c0; s < n; ++s) E(s, s - c0) = Scalar(1);
+  Active d = stage(p1, E);
+  Active sum = d;
+  d = stage(p2, lift(half, d));
+  Active mid = d;
+  d = stage(p3, lift(half, d));
   mid += d;
   sum += Scalar(2) * mid;
-  lift(h_s, d);
-  stage(p4, d);
+  d = stage(p4, lift(h_s, d));
   sum += d;
   sum *= h_s / Scalar(6);
-  *A = StateJacobian::Identity() + sum.template leftCols<n>();
-  *B = sum.template rightCols<m>();
+  const Fixed sum_fixed = (h_s / Scalar(6)) * (fixed + Scalar(2) * (fixed + fixed) + fixed);
+  A->setIdentity();
+  A->template block<r, n - c0>(0, c0) += sum.template leftCols<n - c0>();
+  A->template block<n - r, n - c0>(r, c0) += sum_fixed.template leftCols<n - c0>();
+  B->template topRows<r>() = sum.template rightCols<m>();
+  B->template bottomRows<n - r>() = sum_fixed.template rightCols<m>();
 }
 
 // The full step over dt_s in `disc.substeps` sub-steps.

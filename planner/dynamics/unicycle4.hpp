@@ -12,6 +12,11 @@ struct Unicycle4 {
   using Scalar = Scalar_;
   static constexpr int kStates = 4;
   static constexpr int kControls = 2;
+  // Structure of f_x that the RK4 Jacobian exploits: rows kJacobianRows..
+  // are zero, and f does not depend on the states before kFirstActiveState
+  // (the position p_x, p_y).
+  static constexpr int kJacobianRows = 2;
+  static constexpr int kFirstActiveState = 2;
   static constexpr bool kHasSteering = false;
   static constexpr int kSteeringIndex = -1;
   static constexpr const char* kName = "unicycle4";
