@@ -92,9 +92,11 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
     H.template bottomRows<mi>() = Pi;
     column_product(V.Z[i], F, G.template topRows<n>());
     G.template bottomRows<mi>() = Ri.asDiagonal() * Pi;
-    Eigen::Matrix<Scalar, n, n> Znew = quad.Q[i];
-    Znew.template triangularView<Eigen::Upper>() += H.transpose().lazyProduct(G);
-    V.Z[i] = Znew.template selfadjointView<Eigen::Upper>();
+    // Z_i' is not read past G, so Z_i is built in its place.
+    V.Z[i] = quad.Q[i];
+    V.Z[i].template triangularView<Eigen::Upper>() += H.transpose().lazyProduct(G);
+    for (int c = 0; c < n; ++c)
+      for (int r = c + 1; r < n; ++r) V.Z[i](r, c) = V.Z[i](c, r);
   });
   return result;
 }
