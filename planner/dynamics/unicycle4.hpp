@@ -12,6 +12,11 @@ struct Unicycle4 {
   using Scalar = Scalar_;
   static constexpr int kStates = 4;
   static constexpr int kControls = 2;
+  // Structure of f_x that the RK4 Jacobian exploits: rows kJacobianRows..
+  // are zero, and f does not depend on the states before kFirstActiveState
+  // (the position p_x, p_y).
+  static constexpr int kJacobianRows = 2;
+  static constexpr int kFirstActiveState = 2;
   static constexpr bool kHasSteering = false;
   static constexpr int kSteeringIndex = -1;
   static constexpr const char* kName = "unicycle4";
@@ -37,10 +42,11 @@ struct Unicycle4 {
   }
 
   // f_x M for any M with kStates rows (4 non-zeros in f_x).
+  // The result keeps M's storage order (row-major M: contiguous rows).
   template <typename Derived>
-  Eigen::Matrix<Scalar, kStates, Derived::ColsAtCompileTime> times_jacobian(
-      const Partials& p, const Eigen::MatrixBase<Derived>& M) const {
-    Eigen::Matrix<Scalar, kStates, Derived::ColsAtCompileTime> out;
+  typename Derived::PlainObject times_jacobian(const Partials& p,
+                                               const Eigen::MatrixBase<Derived>& M) const {
+    typename Derived::PlainObject out;
     out.row(0) = (p.v * p.cos_theta) * M.row(2) + p.sin_theta * M.row(3);
     out.row(1) = (-p.v * p.sin_theta) * M.row(2) + p.cos_theta * M.row(3);
     out.row(2).setZero();
