@@ -19,6 +19,12 @@ find_path(VIGIL_EIGEN_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROO
 add_library(vigil_warnings INTERFACE)
 target_compile_options(vigil_warnings INTERFACE -Wall -Wextra -Werror)
 
+# One rounding per operation on every target. aarch64 and the Cortex-M7 would
+# otherwise fuse multiply-adds where x86-64 cannot, and the solver's iterate
+# at its sensitive points (a start inside the proximity radius, the hard
+# sweep points) then ends somewhere else on each target.
+add_compile_options(-ffp-contract=off)
+
 if(VIGIL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
