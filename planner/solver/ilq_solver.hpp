@@ -151,7 +151,7 @@ class IlqSolver {
   // recomputed at the same point. Full steps relax the damping again.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
-                           Scalar& merit0, Scalar tol_x, bool polishing = false) {
+                           Scalar& merit0, Scalar tol_x, bool polishing) {
     Stats& st = ws.stats;
     Scalar eta_cap = Scalar(1), last_change = Scalar(0);
     for (int it = 0; it < opt.max_inner_iterations; ++it) {

@@ -272,6 +272,23 @@ bool good_name(const std::string& s) {
   return true;
 }
 
+// An optional array field of one player whose items count against a
+// capacity shared by every player (`so_far` carries the count across them).
+template <typename ReadItem>
+void read_list(const Fields& f, const json& v, const char* key, const char* one, int capacity,
+               int& so_far, const Shape& sh, ReadItem&& read_item) {
+  if (!f.has(key)) return;
+  const json& items = v.at(key);
+  if (!items.is_array()) fail(f.at(key), "expected an array, got " + described(items));
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (++so_far > capacity)
+      fail(item(f.at(key), k), std::string("one ") + one + " too many: the compiled " +
+                                   std::string(sh.game) + " game holds " +
+                                   std::to_string(capacity) + " over all players");
+    read_item(items[k], item(f.at(key), k));
+  }
+}
+
 PlayerScenario read_player(const json& v, const std::string& path, const Shape& sh, int i,
                            int& terms_so_far, int& rows_so_far) {
   const Fields f(v, path,
@@ -320,28 +337,10 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
   }
   p.lane_half_width_m = at_least(lane.required("half_width_m"), lane.at("half_width_m"), 0.0, true);
 
-  if (f.has("terms")) {
-    const json& terms = v.at("terms");
-    if (!terms.is_array()) fail(f.at("terms"), "expected an array, got " + described(terms));
-    for (std::size_t t = 0; t < terms.size(); ++t) {
-      if (++terms_so_far > sh.max_terms)
-        fail(item(f.at("terms"), t), "one cost term too many: the compiled " +
-                                         std::string(sh.game) + " game holds " +
-                                         std::to_string(sh.max_terms) + " over all players");
-      p.terms.push_back(read_term(terms[t], item(f.at("terms"), t), sh, i));
-    }
-  }
-  if (f.has("constraints")) {
-    const json& rows = v.at("constraints");
-    if (!rows.is_array()) fail(f.at("constraints"), "expected an array, got " + described(rows));
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (++rows_so_far > sh.max_rows)
-        fail(item(f.at("constraints"), r), "one constraint too many: the compiled " +
-                                               std::string(sh.game) + " game holds " +
-                                               std::to_string(sh.max_rows) + " over all players");
-      p.rows.push_back(read_row(rows[r], item(f.at("constraints"), r), sh, i));
-    }
-  }
+  read_list(f, v, "terms", "cost term", sh.max_terms, terms_so_far, sh,
+            [&](const json& t, const std::string& at) { p.terms.push_back(read_term(t, at, sh, i)); });
+  read_list(f, v, "constraints", "constraint", sh.max_rows, rows_so_far, sh,
+            [&](const json& r, const std::string& at) { p.rows.push_back(read_row(r, at, sh, i)); });
   return p;
 }
 
