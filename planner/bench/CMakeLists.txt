@@ -2,3 +2,8 @@
 find_package(benchmark REQUIRED)
 add_executable(vigil-bench vigil_bench.cpp)
 target_link_libraries(vigil-bench PRIVATE vigil_planner vigil_warnings benchmark::benchmark)
+
+# vigil-robustness: convergence away from the scenarios' exact starts (noisy
+# x_0, noisy receding horizon); a table, no assertions.
+add_executable(vigil-robustness robustness.cpp)
+target_link_libraries(vigil-robustness PRIVATE vigil_planner vigil_warnings)
