@@ -25,7 +25,9 @@ double arc_length_m(const planner::Polyline<double>& lane, double px, double py)
 struct RunMetrics {
   bool collision = false;
   double collision_time_s = -1;
-  double min_separation_m = 1e30;  // centre to centre, ego to the nearest agent
+  // Between reference points (a car's rear axle, as the planner's proximity rows),
+  // ego to the nearest agent: head-on, the bodies touch at about 8.6 m.
+  double min_separation_m = 1e30;
   double min_separation_time_s = 0;
   int lane_departures = 0;  // entries of the ego beyond its lane bound
   bool out_of_lane = false;
