@@ -3,6 +3,7 @@
 // derivative (math.md §1: the linearisation differentiates through the RK4
 // stages, so ILQ converges to an equilibrium of the game it rolls out).
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 
 namespace vigil::planner {
@@ -16,41 +17,50 @@ struct Discretisation {
   int substeps = 1;
 };
 
-// One sub-step of length h_s. When A and B are non-null they receive
-// d x_next / d x and d x_next / d u.
+// What an RK4 sub-step's Jacobian needs of its four stages: the model's
+// partials (trig) at each. A rollout that keeps them lets the linearisation
+// at the same (x, u) skip re-evaluating the stages (rk4_jacobian).
 template <typename Model>
-void integrate_substep(const Model& model, Integrator method, typename Model::Scalar h_s,
-                       const typename Model::State& x, const typename Model::Control& u,
-                       typename Model::State& x_next, typename Model::StateJacobian* A,
-                       typename Model::ControlJacobian* B) {
+using Rk4Partials = std::array<typename Model::Partials, 4>;
+
+// x_next by one RK4 sub-step of length h_s; `p` (if non-null) receives the
+// stages' partials.
+template <typename Model>
+void rk4_substep(const Model& model, typename Model::Scalar h_s, const typename Model::State& x,
+                 const typename Model::Control& u, typename Model::State& x_next,
+                 Rk4Partials<Model>* p) {
   using Scalar = typename Model::Scalar;
-  using StateJacobian = typename Model::StateJacobian;
-  using ControlJacobian = typename Model::ControlJacobian;
-  const ControlJacobian fu = Model::control_jacobian();
-  const bool jac = A != nullptr && B != nullptr;
+  const Scalar half = Scalar(0.5) * h_s;
+  typename Model::Partials* const no = nullptr;
+  const auto k1 = model.derivative(x, u, p ? &(*p)[0] : no);
+  const typename Model::State x2 = x + half * k1;
+  const auto k2 = model.derivative(x2, u, p ? &(*p)[1] : no);
+  const typename Model::State x3 = x + half * k2;
+  const auto k3 = model.derivative(x3, u, p ? &(*p)[2] : no);
+  const typename Model::State x4 = x + h_s * k3;
+  const auto k4 = model.derivative(x4, u, p ? &(*p)[3] : no);
+  x_next = x + (h_s / Scalar(6)) * (k1 + Scalar(2) * k2 + Scalar(2) * k3 + k4);
+}
 
-  if (method == Integrator::euler) {
-    x_next = x + h_s * model.derivative(x, u);
-    if (jac) {
-      StateJacobian fx;
-      model.jacobian(x, fx);
-      *A = StateJacobian::Identity() + h_s * fx;
-      *B = h_s * fu;
-    }
-    return;
-  }
-
-  // RK4 stages with the chain rule carried on the joint Jacobian
-  // D_s = d k_s / d(x, u) (n x (n+m)):  D_s = f_x(x_s) (E + c_s D_{s-1}) + [0 f_u],
-  // E = [I 0]. f_x is applied through the model's sparse product, which
-  // combines rows: row-major storage keeps each row one contiguous run, so
-  // those combinations vectorise (column-major, every row access is strided).
-  //
-  // Only a block of D_s is carried: f_x is zero below row kJacobianRows, so
-  // those rows of D_s are f_u's for every stage, and f does not depend on
-  // the states before kFirstActiveState (the position), so those columns of
-  // D_s are zero. The entries dropped are exact zeros and constants, and the
-  // rest go through the same sums as the full matrices: the same bits.
+// d x_next / d x and d x_next / d u of one RK4 sub-step, from its stages'
+// partials (rk4_substep).
+//
+// The chain rule is carried on the joint Jacobian D_s = d k_s / d(x, u)
+// (n x (n+m)):  D_s = f_x(x_s) (E + c_s D_{s-1}) + [0 f_u], E = [I 0]. f_x
+// is applied through the model's sparse product, which combines rows:
+// row-major storage keeps each row one contiguous run, so those combinations
+// vectorise (column-major, every row access is strided).
+//
+// Only a block of D_s is carried: f_x is zero below row kJacobianRows, so
+// those rows of D_s are f_u's for every stage, and f does not depend on
+// the states before kFirstActiveState (the position), so those columns of
+// D_s are zero. The entries dropped are exact zeros and constants, and the
+// rest go through the same sums as the full matrices: the same bits.
+template <typename Model>
+void rk4_jacobian(const Model& model, typename Model::Scalar h_s, const Rk4Partials<Model>& p,
+                  typename Model::StateJacobian& A, typename Model::ControlJacobian& B) {
+  using Scalar = typename Model::Scalar;
+  const typename Model::ControlJacobian fu = Model::control_jacobian();
   constexpr int n = Model::kStates, m = Model::kControls;
   constexpr int r = Model::kJacobianRows, c0 = Model::kFirstActiveState, w = n + m - c0;
   static_assert(r >= 1 && r <= n && c0 >= 0 && c0 < n, "model's Jacobian structure");
@@ -58,18 +68,6 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
   using Active = Eigen::Matrix<Scalar, r, w, Eigen::RowMajor>;     // D, rows 0..r-1, columns c0..
   using Fixed = Eigen::Matrix<Scalar, n - r, w, Eigen::RowMajor>;  // D, rows r.., every stage
   const Scalar half = Scalar(0.5) * h_s;
-  typename Model::Partials p1{}, p2{}, p3{}, p4{};
-  typename Model::Partials* const no = nullptr;
-  const auto k1 = model.derivative(x, u, jac ? &p1 : no);
-  const typename Model::State x2 = x + half * k1;
-  const auto k2 = model.derivative(x2, u, jac ? &p2 : no);
-  const typename Model::State x3 = x + half * k2;
-  const auto k3 = model.derivative(x3, u, jac ? &p3 : no);
-  const typename Model::State x4 = x + h_s * k3;
-  const auto k4 = model.derivative(x4, u, jac ? &p4 : no);
-  x_next = x + (h_s / Scalar(6)) * (k1 + Scalar(2) * k2 + Scalar(2) * k3 + k4);
-  if (!jac) return;
-
   Fixed fixed = Fixed::Zero();
   fixed.template rightCols<m>() = fu.template bottomRows<n - r>();
   // E + c D: c D plus the identity in the state columns (the same sum as
@@ -81,29 +79,53 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
     for (int s = c0; s < n; ++s) M(s, s - c0) += Scalar(1);
     return M;
   };
-  const auto stage = [&](const typename Model::Partials& p, const Lifted& M) {
-    Active d = model.times_jacobian(p, M).template topRows<r>();
+  const auto stage = [&](const typename Model::Partials& ps, const Lifted& M) {
+    Active d = model.times_jacobian(ps, M).template topRows<r>();
     d.template rightCols<m>() += fu.template topRows<r>();
     return d;
   };
   Lifted E = Lifted::Zero();
   for (int s = c0; s < n; ++s) E(s, s - c0) = Scalar(1);
-  Active d = stage(p1, E);
+  Active d = stage(p[0], E);
   Active sum = d;
-  d = stage(p2, lift(half, d));
+  d = stage(p[1], lift(half, d));
   Active mid = d;
-  d = stage(p3, lift(half, d));
+  d = stage(p[2], lift(half, d));
   mid += d;
   sum += Scalar(2) * mid;
-  d = stage(p4, lift(h_s, d));
+  d = stage(p[3], lift(h_s, d));
   sum += d;
   sum *= h_s / Scalar(6);
   const Fixed sum_fixed = (h_s / Scalar(6)) * (fixed + Scalar(2) * (fixed + fixed) + fixed);
-  A->setIdentity();
-  A->template block<r, n - c0>(0, c0) += sum.template leftCols<n - c0>();
-  A->template block<n - r, n - c0>(r, c0) += sum_fixed.template leftCols<n - c0>();
-  B->template topRows<r>() = sum.template rightCols<m>();
-  B->template bottomRows<n - r>() = sum_fixed.template rightCols<m>();
+  A.setIdentity();
+  A.template block<r, n - c0>(0, c0) += sum.template leftCols<n - c0>();
+  A.template block<n - r, n - c0>(r, c0) += sum_fixed.template leftCols<n - c0>();
+  B.template topRows<r>() = sum.template rightCols<m>();
+  B.template bottomRows<n - r>() = sum_fixed.template rightCols<m>();
+}
+
+// One sub-step of length h_s. When A and B are non-null they receive
+// d x_next / d x and d x_next / d u.
+template <typename Model>
+void integrate_substep(const Model& model, Integrator method, typename Model::Scalar h_s,
+                       const typename Model::State& x, const typename Model::Control& u,
+                       typename Model::State& x_next, typename Model::StateJacobian* A,
+                       typename Model::ControlJacobian* B) {
+  using StateJacobian = typename Model::StateJacobian;
+  const bool jac = A != nullptr && B != nullptr;
+  if (method == Integrator::euler) {
+    x_next = x + h_s * model.derivative(x, u);
+    if (jac) {
+      StateJacobian fx;
+      model.jacobian(x, fx);
+      *A = StateJacobian::Identity() + h_s * fx;
+      *B = h_s * Model::control_jacobian();
+    }
+    return;
+  }
+  Rk4Partials<Model> p{};
+  rk4_substep(model, h_s, x, u, x_next, jac ? &p : nullptr);
+  if (jac) rk4_jacobian(model, h_s, p, *A, *B);
 }
 
 // The full step over dt_s in `disc.substeps` sub-steps.

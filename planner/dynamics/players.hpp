@@ -44,6 +44,8 @@ struct Players {
   // Per-player Jacobian blocks of the joint map: A = blkdiag(A_i), B_i = b_i in i's rows.
   using StateBlocks = std::tuple<typename Models::StateJacobian...>;
   using ControlBlocks = std::tuple<typename Models::ControlJacobian...>;
+  // Every player's RK4 stage partials of one step (rk4_substep).
+  using StagePartials = std::tuple<Rk4Partials<Models>...>;
 
   static_assert(N >= 1, "a game needs players");
   static_assert(K >= 1, "a horizon needs steps");

@@ -65,14 +65,19 @@ class IlqSolver {
   }
 
  private:
-  // x_k from x_0 under u_k = ref.u_k - P_k (x_k - ref.x_k) - eta alpha_k.
-  // False when the rollout leaves the finite, bounded region.
-  static bool rollout(const Spec& spec, const WS& ws, const Trajectory<P>& ref, Scalar eta,
-                      Scalar bound, Trajectory<P>& out) {
+  // x_k from x_0 under u_k = ref.u_k - P_k (x_k - ref.x_k) - eta alpha_k,
+  // into ws.candidate, keeping its stages (ws.stages) for the sweep if it is
+  // accepted (accept_candidate). False when the rollout leaves the finite,
+  // bounded region.
+  static bool rollout(const Spec& spec, WS& ws, const Trajectory<P>& ref, Scalar eta,
+                      Scalar bound) {
+    Trajectory<P>& out = ws.candidate;
+    ws.stages_match_solution = false;
     out.x[0] = spec.x0;
     for (int k = 0; k < K; ++k) {
       out.u[k] = ref.u[k] - ws.gain[k].lazyProduct(out.x[k] - ref.x[k]) - eta * ws.alpha[k];
-      joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr));
+      joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr),
+                 &ws.stages[k]);
       if (!out.x[k + 1].allFinite() || out.x[k + 1].cwiseAbs().maxCoeff() > bound) return false;
     }
     return true;
@@ -97,8 +102,12 @@ class IlqSolver {
     }
     Sweep out{Scalar(0), true};
     typename P::State x_next;
+    const bool reuse = ws.stages_match_solution && records_stages(spec);
     for (int k = K - 1; k >= 0; --k) {
-      joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
+      if (reuse)
+        joint_linearisation(spec, ws.stages[k], ws.lin);
+      else
+        joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
       quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad);
       ws.quad.R.array() += ws.damping;
       const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k]);
@@ -113,10 +122,12 @@ class IlqSolver {
     return out;
   }
 
-  // Step by step, so no whole-trajectory temporary lands on the stack.
-  static void swap_trajectories(Trajectory<P>& a, Trajectory<P>& b) {
-    for (int k = 0; k <= K; ++k) a.x[k].swap(b.x[k]);
-    for (int k = 0; k < K; ++k) a.u[k].swap(b.u[k]);
+  // The last rollout becomes the solution, step by step, so no
+  // whole-trajectory temporary lands on the stack; its stages now match it.
+  static void accept_candidate(WS& ws) {
+    for (int k = 0; k <= K; ++k) ws.solution.x[k].swap(ws.candidate.x[k]);
+    for (int k = 0; k < K; ++k) ws.solution.u[k].swap(ws.candidate.u[k]);
+    ws.stages_match_solution = true;
   }
 
   static Scalar max_change(const Trajectory<P>& a, const Trajectory<P>& b) {
@@ -177,7 +188,7 @@ class IlqSolver {
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
           if (h > 0) ++st.backtracks;
           if (deadline.expired()) return Inner::deadline;
-          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, ws.candidate)) continue;
+          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound)) continue;
           change = max_change(ws.candidate, ws.solution);
           if (change <= opt.trust_radius) {
             accepted = true;
@@ -196,7 +207,7 @@ class IlqSolver {
       last_change = change;
       if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
       if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
-      swap_trajectories(ws.solution, ws.candidate);
+      accept_candidate(ws);
       const Sweep next = sweep_solution(spec, ws);
       if (!next.finite) return Inner::diverged;
       merit0 = next.merit;
@@ -220,12 +231,13 @@ class IlqSolver {
     // Operating point: the given strategy (zero for a cold start) from x_0.
     for (int k = 0; k < K; ++k) ws.alpha[k].setZero();
     ws.candidate.x[0] = spec.x0;
-    if (!rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, ws.candidate)) {
+    if (!rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound)) {
       st.status = SolveStatus::diverged;
       ws.has_solution = false;
       return st;
     }
     ws.solution = ws.candidate;
+    ws.stages_match_solution = true;
     for (auto& v : ws.row_violation) v = std::numeric_limits<Scalar>::infinity();
     ws.best_violation = std::numeric_limits<Scalar>::infinity();
     if (!warm) reset_penalties(spec, ws, opt);

@@ -14,21 +14,53 @@ namespace vigil::planner {
 
 enum class Order { value, gradient, hessian };
 
-// x_{k+1} = f(x_k, u_k) for all players; A and B blocks when lin != nullptr.
+// Whether one step's RK4 stage partials determine its linearisation: one
+// RK4 sub-step per step (the default). Otherwise nothing is recorded.
+template <typename Spec>
+bool records_stages(const Spec& spec) {
+  return spec.discretisation.integrator == Integrator::rk4 && spec.discretisation.substeps == 1;
+}
+
+// x_{k+1} = f(x_k, u_k) for all players; A and B blocks when lin != nullptr;
+// the stages' partials in *stages when stages != nullptr and
+// records_stages(spec), for joint_linearisation at the same (x_k, u_k).
 template <typename Spec>
 void joint_step(const Spec& spec, const typename Spec::P::State& x,
                 const typename Spec::P::Control& u, typename Spec::P::State& x_next,
-                LinearModel<typename Spec::P>* lin) {
+                LinearModel<typename Spec::P>* lin,
+                typename Spec::P::StagePartials* stages = nullptr) {
   using P = typename Spec::P;
+  const bool record = stages != nullptr && records_stages(spec);
   static_for<P::N>([&](auto I) {
     constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
     using M = typename P::template Model<i>;
     const typename M::State xi = x.template segment<M::kStates>(oi);
     const typename M::Control ui = u.template segment<M::kControls>(ci);
     typename M::State xn;
-    discrete_step(std::get<i>(spec.models), spec.discretisation, spec.dt_s, xi, ui, xn,
-                  lin ? &std::get<i>(lin->A) : nullptr, lin ? &std::get<i>(lin->B) : nullptr);
+    if (record) {
+      auto& p = std::get<i>(*stages);
+      rk4_substep(std::get<i>(spec.models), spec.dt_s, xi, ui, xn, &p);
+      if (lin)
+        rk4_jacobian(std::get<i>(spec.models), spec.dt_s, p, std::get<i>(lin->A),
+                     std::get<i>(lin->B));
+    } else {
+      discrete_step(std::get<i>(spec.models), spec.discretisation, spec.dt_s, xi, ui, xn,
+                    lin ? &std::get<i>(lin->A) : nullptr, lin ? &std::get<i>(lin->B) : nullptr);
+    }
     x_next.template segment<M::kStates>(oi) = xn;
+  });
+}
+
+// A and B blocks of joint_step at the (x_k, u_k) whose stages it recorded
+// (records_stages(spec)): the same bits, without evaluating the stages again.
+template <typename Spec>
+void joint_linearisation(const Spec& spec, const typename Spec::P::StagePartials& stages,
+                         LinearModel<typename Spec::P>& lin) {
+  using P = typename Spec::P;
+  static_for<P::N>([&](auto I) {
+    constexpr int i = I;
+    rk4_jacobian(std::get<i>(spec.models), spec.dt_s, std::get<i>(stages), std::get<i>(lin.A),
+                 std::get<i>(lin.B));
   });
 }
 

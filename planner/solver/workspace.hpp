@@ -53,6 +53,11 @@ struct Workspace {
   std::array<Eigen::Matrix<Scalar, P::n, 1>, P::N> sensitivity;
   QuadraticModel<P> quad;
   LinearModel<P> lin;
+  // RK4 stage partials of the last rollout, which the sweep after it
+  // linearises at (when stages_match_solution): the sweep then skips the
+  // stages' trig, ~15 % of an iteration. Only with records_stages(spec).
+  std::array<typename P::StagePartials, K> stages;
+  bool stages_match_solution = false;
 
   Scalar damping = Scalar(0);  // Levenberg-Marquardt term on R_ii, adapted per iteration
   SolveStats<Scalar, P::N, MaxMerit> stats;
