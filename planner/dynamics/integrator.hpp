@@ -71,15 +71,18 @@ void rk4_jacobian(const Model& model, typename Model::Scalar h_s, const Rk4Parti
   Fixed fixed = Fixed::Zero();
   fixed.template rightCols<m>() = fu.template bottomRows<n - r>();
   // E + c D: c D plus the identity in the state columns (the same sum as
-  // E + c D, so the same rounding).
-  const auto lift = [&](Scalar c, const Active& d) {
+  // E + c D, so the same rounding). Both lambdas always inlined: g++ -O2
+  // kept them out of line, and their matrices went through memory (~13 %
+  // of this function's instructions).
+  const auto lift = [&](Scalar c, const Active& d) __attribute__((always_inline)) {
     Lifted M;
     M.template topRows<r>() = c * d;
     M.template bottomRows<n - r>() = c * fixed;
     for (int s = c0; s < n; ++s) M(s, s - c0) += Scalar(1);
     return M;
   };
-  const auto stage = [&](const typename Model::Partials& ps, const Lifted& M) {
+  const auto stage = [&](const typename Model::Partials& ps, const Lifted& M)
+      __attribute__((always_inline)) {
     Active d = model.times_jacobian(ps, M).template topRows<r>();
     d.template rightCols<m>() += fu.template topRows<r>();
     return d;
