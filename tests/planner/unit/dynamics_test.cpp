@@ -226,5 +226,41 @@ TEST(JointStep, BlocksAreThePerModelStepsAndTheJointMapIsBlockDiagonal) {
   }
 }
 
+// The sweep linearises from the stage partials its rollout recorded
+// (joint_linearisation): the same A and B, to the bit, as linearising at
+// the same (x, u) from scratch, and the recording rollout's x_next is the
+// plain one's. With sub-steps nothing is recorded (records_stages).
+TEST(JointStep, LinearisationFromRecordedStagesIsBitIdentical) {
+  using Car = Bicycle6<double>;
+  using Walker = Unicycle4<double>;
+  using P = Players<double, 4, Car, Walker>;
+  GameSpec<P> spec;
+  spec.dt_s = kDt;
+  std::get<0>(spec.models).wheelbase_m = 2.7;
+  ASSERT_TRUE(records_stages(spec));
+  std::mt19937 rng(23);
+  for (int s = 0; s < kSamples; ++s) {
+    P::State x;
+    P::Control u;
+    x << random_state(rng, Car{}), random_state(rng, Walker{});
+    u << random_control<Car>(rng), random_control<Walker>(rng);
+    P::State plain, recorded;
+    LinearModel<P> full, from_stages;
+    P::StagePartials stages;
+    joint_step(spec, x, u, plain, &full);
+    joint_step(spec, x, u, recorded, static_cast<LinearModel<P>*>(nullptr), &stages);
+    joint_linearisation(spec, stages, from_stages);
+    EXPECT_EQ(recorded, plain) << "sample " << s;
+    EXPECT_EQ(std::get<0>(from_stages.A), std::get<0>(full.A)) << "sample " << s;
+    EXPECT_EQ(std::get<0>(from_stages.B), std::get<0>(full.B)) << "sample " << s;
+    EXPECT_EQ(std::get<1>(from_stages.A), std::get<1>(full.A)) << "sample " << s;
+    EXPECT_EQ(std::get<1>(from_stages.B), std::get<1>(full.B)) << "sample " << s;
+  }
+  spec.discretisation = {Integrator::rk4, 2};
+  EXPECT_FALSE(records_stages(spec));
+  spec.discretisation = {Integrator::euler, 1};
+  EXPECT_FALSE(records_stages(spec));
+}
+
 }  // namespace
 }  // namespace vigil::planner
