@@ -11,8 +11,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   endif()
 else()
   add_executable(vigil-firmware-host targets/host_main.cpp)
-  target_link_libraries(vigil-firmware-host PRIVATE vigil_firmware vigil_hal_posix vigil_freestanding
-                                                    vigil_telemetry_link vigil_warnings)
+  target_link_libraries(vigil-firmware-host PRIVATE vigil_firmware vigil::prebuilt vigil_hal_posix
+                                                    vigil_freestanding vigil_telemetry_link
+                                                    vigil_warnings)
 endif()
 
 # The telemetry benchmark needs the DDS link (host builds with Cyclone DDS).

@@ -12,6 +12,27 @@ target_compile_definitions(vigil_planner INTERFACE EIGEN_NO_MALLOC EIGEN_MPL2_ON
 add_library(vigil_freestanding INTERFACE)
 target_compile_options(vigil_freestanding INTERFACE -fno-exceptions -fno-rtti)
 
+# The solver's kernels for the built-in games, compiled once
+# (planner/prebuilt/kernels.hpp): units that include that header link this.
+# Only the games this build's users solve: the loop, tests and firmware
+# everywhere; SIL, the scenario-file tests and the timing tests on the host;
+# the other horizons and merge in the tools and the benchmark. The Cortex-M7
+# image compiles its one game itself.
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(games oncoming_150 oncoming_150_float)
+  if(NOT CMAKE_CROSSCOMPILING)
+    list(APPEND games intersection_150 intersection_100)
+    if(VIGIL_BUILD_TOOLS OR VIGIL_BUILD_BENCH)
+      list(APPEND games oncoming_100 merge_150 merge_100)
+    endif()
+  endif()
+  list(TRANSFORM games PREPEND prebuilt/)
+  list(TRANSFORM games APPEND .cpp)
+  add_library(vigil_prebuilt STATIC ${games})
+  add_library(vigil::prebuilt ALIAS vigil_prebuilt)
+  target_link_libraries(vigil_prebuilt PUBLIC vigil_planner PRIVATE vigil_freestanding vigil_warnings)
+endif()
+
 # Not on bare metal: no file system for the table, and a program there
 # needs an image's start-up code and linker script (vigil_m7_image).
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")

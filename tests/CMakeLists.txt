@@ -25,7 +25,9 @@ include(GoogleTest)
 # or "solver" (whole solves).
 function(vigil_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE vigil_planner vigil_warnings GTest::gtest GTest::gtest_main)
+  # vigil::prebuilt: the kernels of the units that include planner/prebuilt/kernels.hpp.
+  target_link_libraries(${name} PRIVATE vigil_planner vigil::prebuilt vigil_warnings GTest::gtest
+                                        GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -17,6 +17,7 @@
 #include "hal/posix/posix_clock.hpp"
 #include "hal/posix/realtime.hpp"
 #include "hal/software_watchdog.hpp"
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 
 namespace {

@@ -10,6 +10,7 @@
 #include "hal/posix/posix_clock.hpp"
 #include "hal/posix/stdout_console.hpp"
 #include "hal/software_watchdog.hpp"
+#include "planner/prebuilt/kernels.hpp"
 
 namespace {
 

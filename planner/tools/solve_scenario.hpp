@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/scenario_building.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "scenario_file.hpp"

@@ -9,7 +9,7 @@ add_library(vigil_sil STATIC
   sim_hal.cpp)
 target_link_libraries(vigil_sil PUBLIC vigil_sim_world vigil_firmware vigil_hal_posix
                                        vigil_scenario_file nlohmann_json::nlohmann_json
-                               PRIVATE vigil_telemetry_link vigil_warnings)
+                               PRIVATE vigil::prebuilt vigil_telemetry_link vigil_warnings)
 target_compile_definitions(vigil_sil PUBLIC
   VIGIL_SIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

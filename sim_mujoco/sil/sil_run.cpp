@@ -15,6 +15,7 @@
 #include "hal/posix/posix_clock.hpp"
 #include "hal/software_watchdog.hpp"
 #include "hal/tee_telemetry.hpp"
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/tools/scenario_file.hpp"

@@ -6,6 +6,7 @@
 #include "hal/fake/fake_clock.hpp"
 #include "hal/fake/ring_telemetry.hpp"
 #include "hal/software_watchdog.hpp"
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 
 namespace vigil::test {

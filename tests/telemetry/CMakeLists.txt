@@ -31,13 +31,14 @@ vigil_dds_test(vigil-test-dds-link telemetry dds_link_test.cpp)
 # The loop on the fake HAL into the live link: no heap on the loop thread
 # (both presets, like tests/firmware's no-heap test).
 vigil_dds_test(vigil-test-loop-no-heap-dds firmware loop_no_heap_dds_test.cpp)
-target_link_libraries(vigil-test-loop-no-heap-dds PRIVATE vigil_firmware vigil_test_support)
+target_link_libraries(vigil-test-loop-no-heap-dds PRIVATE vigil_firmware vigil::prebuilt
+                                                          vigil_test_support)
 
 # A burst that overfills the ring: counted, not blocking. Compares loop
 # timings, so not under the sanitizers.
 if(NOT VIGIL_SANITIZE)
   vigil_dds_test(vigil-test-telemetry-burst telemetry burst_test.cpp)
-  target_link_libraries(vigil-test-telemetry-burst PRIVATE vigil_firmware)
+  target_link_libraries(vigil-test-telemetry-burst PRIVATE vigil_firmware vigil::prebuilt)
 endif()
 
 # Between processes (check_link.py): a publisher (vigil-sil or

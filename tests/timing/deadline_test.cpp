@@ -10,6 +10,7 @@
 #include "hal/null_telemetry.hpp"
 #include "hal/posix/posix_clock.hpp"
 #include "hal/software_watchdog.hpp"
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 

@@ -3,6 +3,7 @@
 // All three points are feasible: the ego can keep 6 m from the pedestrian
 // and the left-turner by moving to the edge of its lane and adjusting speed,
 // and the solver converges at each.
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "sweep_expectations.hpp"
 

@@ -13,6 +13,7 @@
 // iterate cycles between active sets, and the solve ends "infeasible"
 // (violation ~0.6 m). That point is kept as a disabled test that states the
 // required result.
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
 

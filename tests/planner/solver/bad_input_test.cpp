@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 

@@ -8,7 +8,9 @@
 // TU replaces it with the run-time switch (CMake defines
 // EIGEN_RUNTIME_NO_MALLOC for this target). Both only act through
 // eigen_assert, i.e. in builds without NDEBUG (host-debug); in Release the
-// counters below are the check.
+// counters below are the check. The solver's kernels come prebuilt
+// (planner/prebuilt/kernels.hpp) with the planner's EIGEN_NO_MALLOC: there
+// any Eigen heap use asserts whether or not the switch is armed.
 #ifdef EIGEN_NO_MALLOC
 #undef EIGEN_NO_MALLOC
 #endif
@@ -22,6 +24,7 @@
 #include <new>
 #include <vector>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <ostream>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"

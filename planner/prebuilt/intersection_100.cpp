@@ -1,0 +1,6 @@
+// The kernels of planner/prebuilt/kernels.hpp for scenario::IntersectionSpec<double, 100>.
+#include "planner/prebuilt/kernels.hpp"
+
+namespace vigil::planner {
+VIGIL_PREBUILT_KERNELS(, scenario::IntersectionSpec<double, 100>);
+}  // namespace vigil::planner
