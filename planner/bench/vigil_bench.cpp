@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "lq_flops.hpp"
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/merge.hpp"
 #include "planner/scenarios/oncoming.hpp"
