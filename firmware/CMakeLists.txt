@@ -9,7 +9,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     vigil_m7_image(vigil-firmware-m7 targets/m7_main.cpp)
     target_link_libraries(vigil-firmware-m7 PRIVATE vigil_firmware)
   endif()
-else()
+elseif(NOT VIGIL_SANITIZE)
+  # Not in the sanitizer build: its tests run it on the real clock
+  # (tests/firmware, tests/telemetry), which none does under the sanitizers.
   add_executable(vigil-firmware-host targets/host_main.cpp)
   target_link_libraries(vigil-firmware-host PRIVATE vigil_firmware vigil::prebuilt vigil_hal_posix
                                                     vigil_freestanding vigil_telemetry_link

@@ -35,8 +35,12 @@ target_link_libraries(vigil_telemetry_link PUBLIC vigil_hal PRIVATE vigil_dds vi
 # The checked-in loopback configuration, for tests and users (README).
 set(VIGIL_DDS_LOOPBACK_URI "file://${CMAKE_CURRENT_SOURCE_DIR}/loopback.xml" CACHE INTERNAL "")
 
-# vigil-monitor: the live view, --once and --record (host tool).
-find_package(nlohmann_json REQUIRED)
-add_executable(vigil-monitor monitor/monitor_main.cpp monitor/monitor_state.cpp monitor/record.cpp)
-target_link_libraries(vigil-monitor PRIVATE vigil_dds vigil_planner nlohmann_json::nlohmann_json
-                                            vigil_warnings)
+# vigil-monitor: the live view, --once and --record (host tool). Not in the
+# sanitizer build, which runs none of its tests (tests/telemetry).
+if(NOT VIGIL_SANITIZE)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(vigil-monitor monitor/monitor_main.cpp monitor/monitor_state.cpp
+                               monitor/record.cpp)
+  target_link_libraries(vigil-monitor PRIVATE vigil_dds vigil_planner nlohmann_json::nlohmann_json
+                                              vigil_warnings)
+endif()
