@@ -5,9 +5,11 @@
 //
 // Optional: a unit that includes this header must link vigil::prebuilt; one
 // that does not compiles the same templates itself, as before, and the
-// planner stays header-only. Same code, same flags, so the same bits: the
-// kernels were out-of-line calls from IlqSolver before too (joint_step, a
-// thin loop over the players, was the one inlined).
+// planner stays header-only. Same code, same flags, so the same bits. The
+// big kernels (quadraticise, the LQ Nash step) were out-of-line calls from
+// IlqSolver before too; joint_step, the merit step and the row maxima were
+// inlined into it and are calls now (vigil-solve's solve times: same within
+// noise).
 //
 // Only free function templates are listed: IlqSolver's and PlannerLoop's
 // members are defined in their classes, hence inline, and GCC instantiates
