@@ -9,6 +9,7 @@
 #include <cstring>
 #include <random>
 
+#include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
