@@ -59,7 +59,8 @@ bool reference_at(const ActivePlan<Spec>& plan, hal::Micros t_us, hal::Micros st
   using Scalar = typename Spec::Scalar;
   const long long k = plan.steps_at(t_us, step_us);
   if (!plan.valid || k < 0 || k >= Spec::P::K) return false;
-  const Scalar frac = Scalar(double((t_us - plan.t0_us) - hal::Micros(k) * step_us) / double(step_us));
+  const Scalar frac =
+      Scalar(double((t_us - plan.t0_us) - hal::Micros(k) * step_us) / double(step_us));
   x_ref = plan.traj.x[k] + frac * (plan.traj.x[k + 1] - plan.traj.x[k]);
   return true;
 }

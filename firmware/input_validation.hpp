@@ -36,8 +36,8 @@ std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal
     if (a.dim != ni) return void(why = RejectReason::wrong_dim);
     for (int s = 0; s < ni; ++s)
       if (!std::isfinite(a.x[s])) return void(why = RejectReason::non_finite);
-    const bool position_ok = std::fabs(a.x[0]) <= cfg.max_abs_position_m &&
-                             std::fabs(a.x[1]) <= cfg.max_abs_position_m;
+    const bool position_ok =
+        std::fabs(a.x[0]) <= cfg.max_abs_position_m && std::fabs(a.x[1]) <= cfg.max_abs_position_m;
     const bool speed_ok = a.x[3] >= cfg.min_speed_m_s && a.x[3] <= cfg.max_speed_m_s;
     bool steer_ok = true;
     if constexpr (P::has_steering[i]) {

@@ -9,14 +9,15 @@ namespace vigil::firmware {
 
 struct LoopConfig {
   hal::Micros replan_period_us = 100000;  // one planner step (dt = 0.1 s) per cycle
-  hal::Micros command_period_us = 10000;  // the feedback law u_k - P_k (x - x_k) is applied this often
+  hal::Micros command_period_us =
+      10000;  // the feedback law u_k - P_k (x - x_k) is applied this often
   // The solve stops this long after the cycle starts; its plan is released
   // (executed) from that instant, so what runs does not depend on how fast
   // the solve happened to be (logical execution time).
   hal::Micros solve_budget_us = 60000;
   hal::Micros max_state_age_us = 50000;  // older measurements are rejected as stale
-  int max_fallback_cycles = 5;           // consecutive cycles without a usable plan before SAFE_STOP
-  int max_iterations = 400;              // solver budget per cycle, besides the deadline
+  int max_fallback_cycles = 5;  // consecutive cycles without a usable plan before SAFE_STOP
+  int max_iterations = 400;     // solver budget per cycle, besides the deadline
   // An infeasible plan replaces the executed one unless its max violation
   // is worse by more than this (m, m/s, rad).
   double infeasible_margin = 0.05;
@@ -41,7 +42,13 @@ struct LoopConfig {
   double max_abs_accel_m_s2 = 20.0;
 };
 
-enum class ConfigError : std::uint8_t { none, zero_period, command_not_divisor, budget_too_long, bad_bound };
+enum class ConfigError : std::uint8_t {
+  none,
+  zero_period,
+  command_not_divisor,
+  budget_too_long,
+  bad_bound
+};
 
 // The replan period must be a whole number of planner steps (the warm start
 // shifts by whole steps) and of command periods.
@@ -50,7 +57,8 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
   if (c.replan_period_us % c.command_period_us != 0) return ConfigError::command_not_divisor;
   const double steps = double(c.replan_period_us) * 1e-6 / planner_dt_s;
   const double whole = double(static_cast<long long>(steps + 0.5));
-  if (whole < 1 || steps - whole > 1e-9 || whole - steps > 1e-9) return ConfigError::command_not_divisor;
+  if (whole < 1 || steps - whole > 1e-9 || whole - steps > 1e-9)
+    return ConfigError::command_not_divisor;
   if (c.solve_budget_us == 0 || c.solve_budget_us + c.command_period_us > c.replan_period_us)
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
@@ -62,12 +70,16 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
 
 constexpr const char* to_string(ConfigError e) {
   switch (e) {
-    case ConfigError::none: return "none";
-    case ConfigError::zero_period: return "a period is zero";
+    case ConfigError::none:
+      return "none";
+    case ConfigError::zero_period:
+      return "a period is zero";
     case ConfigError::command_not_divisor:
       return "replan period is not a whole number of command periods and planner steps";
-    case ConfigError::budget_too_long: return "solve budget leaves no command period in the cycle";
-    case ConfigError::bad_bound: return "a bound is not positive";
+    case ConfigError::budget_too_long:
+      return "solve budget leaves no command period in the cycle";
+    case ConfigError::bad_bound:
+      return "a bound is not positive";
   }
   return "?";
 }

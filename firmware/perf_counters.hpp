@@ -8,7 +8,9 @@
 
 namespace vigil::firmware {
 
-inline std::uint32_t clamp_us(hal::Micros d) { return d > 0xffffffffu ? 0xffffffffu : std::uint32_t(d); }
+inline std::uint32_t clamp_us(hal::Micros d) {
+  return d > 0xffffffffu ? 0xffffffffu : std::uint32_t(d);
+}
 
 inline void record_solve(hal::LoopCounters& c, hal::Micros solve_us) {
   const std::uint32_t s = clamp_us(solve_us);
@@ -23,7 +25,8 @@ inline void record_interval(hal::LoopCounters& c, hal::Micros interval_us, hal::
   const bool first = c.interval_us_max == 0;
   c.interval_us_min = first ? i : std::min(c.interval_us_min, i);
   c.interval_us_max = std::max(c.interval_us_max, i);
-  const hal::Micros jitter = interval_us > period_us ? interval_us - period_us : period_us - interval_us;
+  const hal::Micros jitter =
+      interval_us > period_us ? interval_us - period_us : period_us - interval_us;
   c.jitter_us_max = std::max(c.jitter_us_max, clamp_us(jitter));
 }
 

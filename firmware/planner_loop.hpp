@@ -249,7 +249,8 @@ class PlannerLoop {
   Scalar fallback_violation_from(const typename P::State& x0) {
     scratch_.x[0] = x0;
     for (int k = 0; k < K; ++k) {
-      scratch_.u[k] = ws_.solution.u[k] - ws_.gain[k].lazyProduct(scratch_.x[k] - ws_.solution.x[k]);
+      scratch_.u[k] =
+          ws_.solution.u[k] - ws_.gain[k].lazyProduct(scratch_.x[k] - ws_.solution.x[k]);
       planner::joint_step(spec_, scratch_.x[k], scratch_.u[k], scratch_.x[k + 1],
                           static_cast<planner::LinearModel<P>*>(nullptr));
     }
@@ -270,8 +271,9 @@ class PlannerLoop {
     for (int r = 0; r < spec_.num_rows; ++r) {
       const auto& row = spec_.rows[r];
       if (row.owner != 0 || row.kind == planner::RowKind::proximity) continue;
-      const Scalar allowed = std::max(Scalar(0), planner::constraint_value(spec_, row, spec_.x0).value) +
-                             Scalar(cfg_.conduct_tolerance);
+      const Scalar allowed =
+          std::max(Scalar(0), planner::constraint_value(spec_, row, spec_.x0).value) +
+          Scalar(cfg_.conduct_tolerance);
       for (int k = 1; k <= last; ++k)
         if (planner::constraint_value(spec_, row, ws_.solution.x[k]).value > allowed) return false;
     }
@@ -292,7 +294,8 @@ class PlannerLoop {
       case S::infeasible:
         // Flagged and executed, unless it violates the constraints clearly
         // more than the plan already being executed (a solver gone astray).
-        return !warm || excess(st.max_violation) <= excess(fallback_violation) + cfg_.infeasible_margin;
+        return !warm ||
+               excess(st.max_violation) <= excess(fallback_violation) + cfg_.infeasible_margin;
       case S::max_iterations:
       case S::deadline:
         return st.iterations >= 1 &&
@@ -330,8 +333,8 @@ class PlannerLoop {
     hal::VehicleStates in;
     typename P::State z;
     Measured measured;
-    const bool have_state = hal_->states.read(in) &&
-                            !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
+    const bool have_state =
+        hal_->states.read(in) && !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
     if (have_state)
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
     hal::Command c;
@@ -340,7 +343,8 @@ class PlannerLoop {
       if (reference_at(plan_, t, step_us_, x_ref)) {
         // Without a trusted measurement the plan's own state stands in: the
         // feedback term vanishes and the feed-forward is applied.
-        const typename P::Control u = feedback_law(plan_, t, step_us_, have_state ? z : x_ref, x_ref);
+        const typename P::Control u =
+            feedback_law(plan_, t, step_us_, have_state ? z : x_ref, x_ref);
         c.steer_rate_rad_s = saturate(double(u(0)), cfg_.max_steer_rate_rad_s);
         c.jerk_m_s3 = saturate(double(u(1)), cfg_.max_jerk_m_s3);
         c.steer_rad = double(x_ref(4));
@@ -363,7 +367,8 @@ class PlannerLoop {
     Scalar best = Scalar(1e30);
     for (int i = 1; i < P::N; ++i) {
       const int o = P::state_offset[i];
-      const Scalar d = std::sqrt((x(0) - x(o)) * (x(0) - x(o)) + (x(1) - x(o + 1)) * (x(1) - x(o + 1)));
+      const Scalar d =
+          std::sqrt((x(0) - x(o)) * (x(0) - x(o)) + (x(1) - x(o + 1)) * (x(1) - x(o + 1)));
       if (d < best) best = d;
     }
     last_separation_m_ = best;

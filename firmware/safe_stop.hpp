@@ -1,8 +1,8 @@
 #pragma once
 // The minimal-risk manoeuvre: hold the lane, brake to a stop at no more than
 // decel_max with no more than jerk_max, then hold still.
-#include "planner/control/lane_keeping.hpp"
 #include "hal/actuator.hpp"
+#include "planner/control/lane_keeping.hpp"
 
 namespace vigil::firmware {
 

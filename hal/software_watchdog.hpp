@@ -8,7 +8,8 @@ namespace vigil::hal {
 
 class SoftwareWatchdog final : public Watchdog {
  public:
-  SoftwareWatchdog(const Clock& clock, Micros timeout_us) : clock_(clock), timeout_us_(timeout_us) {}
+  SoftwareWatchdog(const Clock& clock, Micros timeout_us)
+      : clock_(clock), timeout_us_(timeout_us) {}
 
   void kick() override {
     const Micros now = clock_.now_us();

@@ -100,7 +100,7 @@ struct AgentPlan {
 
 struct TrajectoryFrame {
   std::uint32_t seq = 0;
-  Micros time_us = 0;  // cycle start
+  Micros time_us = 0;     // cycle start
   Micros plan_t0_us = 0;  // when the plan's x_0 was measured (0: INIT's guess)
   bool fresh = false;     // this cycle's solve; else the plan being executed
   std::uint8_t players = 0;
@@ -134,25 +134,38 @@ class TelemetrySink {
 
 constexpr const char* to_string(Mode m) {
   switch (m) {
-    case Mode::init: return "INIT";
-    case Mode::ready: return "READY";
-    case Mode::active: return "ACTIVE";
-    case Mode::degraded: return "DEGRADED";
-    case Mode::safe_stop: return "SAFE_STOP";
+    case Mode::init:
+      return "INIT";
+    case Mode::ready:
+      return "READY";
+    case Mode::active:
+      return "ACTIVE";
+    case Mode::degraded:
+      return "DEGRADED";
+    case Mode::safe_stop:
+      return "SAFE_STOP";
   }
   return "?";
 }
 
 constexpr const char* to_string(RejectReason r) {
   switch (r) {
-    case RejectReason::read_failed: return "read_failed";
-    case RejectReason::agent_missing: return "agent_missing";
-    case RejectReason::not_valid: return "not_valid";
-    case RejectReason::wrong_dim: return "wrong_dim";
-    case RejectReason::non_finite: return "non_finite";
-    case RejectReason::out_of_range: return "out_of_range";
-    case RejectReason::stale: return "stale";
-    case RejectReason::count_: break;
+    case RejectReason::read_failed:
+      return "read_failed";
+    case RejectReason::agent_missing:
+      return "agent_missing";
+    case RejectReason::not_valid:
+      return "not_valid";
+    case RejectReason::wrong_dim:
+      return "wrong_dim";
+    case RejectReason::non_finite:
+      return "non_finite";
+    case RejectReason::out_of_range:
+      return "out_of_range";
+    case RejectReason::stale:
+      return "stale";
+    case RejectReason::count_:
+      break;
   }
   return "?";
 }

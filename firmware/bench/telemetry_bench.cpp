@@ -36,7 +36,8 @@ class TimedSink final : public vigil::hal::TelemetrySink {
   }
   bool publish(const vigil::hal::StatusFrame& f) override {
     const bool ok = inner_.publish(f);
-    if (cycle_us_.size() < cycle_us_.capacity()) cycle_us_.push_back(double(clock_.now_us() - f.time_us));
+    if (cycle_us_.size() < cycle_us_.capacity())
+      cycle_us_.push_back(double(clock_.now_us() - f.time_us));
     return ok;
   }
   bool publish(const vigil::hal::EventFrame& f) override { return inner_.publish(f); }
@@ -76,7 +77,9 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[a], "--domain") == 0 && a + 1 < argc) {
       domain = std::atol(argv[++a]);
     } else {
-      std::fprintf(stderr, "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--encounter] [--telemetry [--domain N]]\n");
+      std::fprintf(stderr,
+                   "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--encounter] "
+                   "[--telemetry [--domain N]]\n");
       return 2;
     }
   }
@@ -120,10 +123,11 @@ int main(int argc, char** argv) {
   link.close(g_loop.counters());
   const vigil::hal::LoopCounters& k = g_loop.counters();
   const std::vector<double>& us = timed.cycle_us();
-  std::printf("telemetry=%s cycles=%zu mode=%s cycle_us_p50=%.0f cycle_us_p99=%.0f cycle_us_max=%.0f "
-              "overruns=%u slips=%u telemetry_drops=%u telemetry_down_cycles=%u rt_priority=%d\n",
-              telemetry ? "on" : "off", us.size(), vigil::hal::to_string(g_loop.mode()), percentile(us, 0.5),
-              percentile(us, 0.99), percentile(us, 1.0), k.overruns, k.slips, k.telemetry_drops,
-              k.telemetry_down_cycles, rt_priority);
+  std::printf(
+      "telemetry=%s cycles=%zu mode=%s cycle_us_p50=%.0f cycle_us_p99=%.0f cycle_us_max=%.0f "
+      "overruns=%u slips=%u telemetry_drops=%u telemetry_down_cycles=%u rt_priority=%d\n",
+      telemetry ? "on" : "off", us.size(), vigil::hal::to_string(g_loop.mode()),
+      percentile(us, 0.5), percentile(us, 0.99), percentile(us, 1.0), k.overruns, k.slips,
+      k.telemetry_drops, k.telemetry_down_cycles, rt_priority);
   return 0;
 }

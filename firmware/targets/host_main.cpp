@@ -44,10 +44,11 @@ int main(int argc, char** argv) {
       telemetry = true;
       continue;
     }
-    if (std::strcmp(argv[a], "--domain") == 0 && has_value && parse_number(argv[a + 1], 0, 4e9, v) &&
-        v == double(long(v))) {
+    if (std::strcmp(argv[a], "--domain") == 0 && has_value &&
+        parse_number(argv[a + 1], 0, 4e9, v) && v == double(long(v))) {
       domain = long(v);
-    } else if (std::strcmp(argv[a], "--cycles") == 0 && has_value && parse_number(argv[a + 1], 1, 1e6, v)) {
+    } else if (std::strcmp(argv[a], "--cycles") == 0 && has_value &&
+               parse_number(argv[a + 1], 1, 1e6, v)) {
       opt.cycles = int(v);
     } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value &&
                parse_number(argv[a + 1], 0, 15, v)) {

@@ -73,11 +73,15 @@ class OncomingRun {
     line.str(" ego_v=").fixed(double(x(3)), 4).str(" cycles=").integer(c.cycles);
     line.str(" solves=").integer(c.solves).str(" overruns=").integer(c.overruns);
     line.str(" slips=").integer(c.slips).str(" fallbacks=").integer(c.fallbacks);
-    line.str(" rejected=").integer(c.rejected_inputs).str(" infeasible=").integer(c.infeasible_plans);
+    line.str(" rejected=")
+        .integer(c.rejected_inputs)
+        .str(" infeasible=")
+        .integer(c.infeasible_plans);
     line.str(" command_late=").integer(c.command_late);
     line.str(" solve_us_max=").integer(c.solve_us_max);
     console.write(line.str("\n").c_str());
-    const bool in_control = loop_.mode() == hal::Mode::active || loop_.mode() == hal::Mode::degraded;
+    const bool in_control =
+        loop_.mode() == hal::Mode::active || loop_.mode() == hal::Mode::degraded;
     return in_control && plant_.min_separation_m() > 0.5 ? 0 : 1;
   }
 

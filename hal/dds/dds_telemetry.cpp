@@ -20,7 +20,8 @@ bool DdsTelemetry::start(std::uint32_t domain, std::string& error) {
     const dds_entity_t w = topic < 0 ? topic : dds_create_writer(p, topic, q, nullptr);
     dds_delete_qos(q);
     if (w < 0) {
-      error = std::string("cannot create the DDS writer of ") + info.name + ": " + dds_strretcode(w);
+      error =
+          std::string("cannot create the DDS writer of ") + info.name + ": " + dds_strretcode(w);
       dds_delete(p);
       participant_ = 0;
       return false;
@@ -86,8 +87,10 @@ bool DdsTelemetry::drain_once() {
   const auto note = [this](int rc) { note_write(rc); };
   bool wrote = drain<vigil_telemetry_PlannerStatus>(status_, writer_[int(Topic::status)],
                                                     &status_written_, note);
-  wrote |= drain<vigil_telemetry_Event>(events_, writer_[int(Topic::events)], &events_written_, note);
-  wrote |= drain<vigil_telemetry_PlannedTrajectory>(plans_, writer_[int(Topic::plans)], nullptr, note);
+  wrote |=
+      drain<vigil_telemetry_Event>(events_, writer_[int(Topic::events)], &events_written_, note);
+  wrote |=
+      drain<vigil_telemetry_PlannedTrajectory>(plans_, writer_[int(Topic::plans)], nullptr, note);
   wrote |= drain<vigil_telemetry_VehicleState>(states_, writer_[int(Topic::states)], nullptr, note);
   return wrote;
 }

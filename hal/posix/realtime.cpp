@@ -10,7 +10,8 @@
 namespace vigil::hal::posix {
 
 std::string make_calling_thread_realtime(int priority) {
-  if (priority < sched_get_priority_min(SCHED_FIFO) || priority > sched_get_priority_max(SCHED_FIFO))
+  if (priority < sched_get_priority_min(SCHED_FIFO) ||
+      priority > sched_get_priority_max(SCHED_FIFO))
     return "SCHED_FIFO priority " + std::to_string(priority) + " is outside 1..99";
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     return std::string("mlockall failed: ") + std::strerror(errno);

@@ -36,8 +36,7 @@ inline double wrap_pi(double a) {
 }
 
 template <typename Scalar, int MaxPoints>
-LaneError lane_error(const Polyline<Scalar, MaxPoints>& lane, double px, double py,
-                     double theta) {
+LaneError lane_error(const Polyline<Scalar, MaxPoints>& lane, double px, double py, double theta) {
   const auto np = nearest_point(lane, Eigen::Matrix<Scalar, 2, 1>(Scalar(px), Scalar(py)));
   const double nx = double(np.normal(0)), ny = double(np.normal(1));
   const double lateral = nx * (px - double(np.q(0))) + ny * (py - double(np.q(1)));
@@ -55,8 +54,8 @@ struct CarCommand {
 
 inline CarCommand keep_lane_car(const LaneError& e, double v, double phi, double a, double v_ref,
                                 const LaneKeepingGains& g) {
-  const double phi_des = clampd(g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad,
-                                g.max_steer_rad);
+  const double phi_des =
+      clampd(g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad, g.max_steer_rad);
   const double a_des = clampd(g.speed * (v_ref - v), g.max_accel_m_s2);
   return {clampd(g.steer_rate * (phi_des - phi), g.max_steer_rate_rad_s),
           clampd(g.accel * (a_des - a), g.max_jerk_m_s3)};
@@ -65,9 +64,9 @@ inline CarCommand keep_lane_car(const LaneError& e, double v, double phi, double
 // Unicycle4 (omega, a).
 inline CarCommand keep_lane_walker(const LaneError& e, double v, double v_ref,
                                    const LaneKeepingGains& g) {
-  return {clampd(g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad,
-                 g.max_steer_rate_rad_s),
-          clampd(g.speed * (v_ref - v), g.max_accel_m_s2)};
+  return {
+      clampd(g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad, g.max_steer_rate_rad_s),
+      clampd(g.speed * (v_ref - v), g.max_accel_m_s2)};
 }
 
 }  // namespace vigil::planner::control

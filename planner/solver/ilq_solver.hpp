@@ -296,8 +296,7 @@ class IlqSolver {
       // ran out first. Updating them here only moves the iterate off the
       // point it is settling on: at mu = 1e6 a row met to 5e-4 would shift
       // its multiplier by 500 (intersection, T_adv = 0, never settled so).
-      if (v.max <= opt.tol_constraint &&
-          (inner == Inner::converged || inner == Inner::budget)) {
+      if (v.max <= opt.tol_constraint && (inner == Inner::converged || inner == Inner::budget)) {
         if (inner == Inner::converged && tol_inner <= opt.tol_x) {
           status = SolveStatus::converged;
           break;

@@ -37,11 +37,10 @@ const ModelInfo kBicycle6{planner::Bicycle6<double>::kName,
                           planner::Bicycle6<double>::kHasSteering,
                           "p_x m, p_y m, theta rad, v m/s, phi rad, a m/s^2",
                           "omega rad/s, j m/s^3"};
-const ModelInfo kUnicycle4{planner::Unicycle4<double>::kName,
-                           planner::Unicycle4<double>::kStates,
-                           planner::Unicycle4<double>::kControls,
-                           planner::Unicycle4<double>::kHasSteering,
-                           "p_x m, p_y m, theta rad, v m/s", "omega rad/s, a m/s^2"};
+const ModelInfo kUnicycle4{
+    planner::Unicycle4<double>::kName,     planner::Unicycle4<double>::kStates,
+    planner::Unicycle4<double>::kControls, planner::Unicycle4<double>::kHasSteering,
+    "p_x m, p_y m, theta rad, v m/s",      "omega rad/s, a m/s^2"};
 
 // A compiled game: its players' models and what its GameSpec can hold.
 struct Shape {
@@ -59,7 +58,7 @@ const std::vector<Shape>& shapes() {
   static const std::vector<Shape> all = {
       shape<planner::scenario::OncomingSpec<double>>("oncoming", {&kBicycle6, &kBicycle6}),
       shape<planner::scenario::IntersectionSpec<double>>("intersection",
-                                                          {&kBicycle6, &kBicycle6, &kUnicycle4}),
+                                                         {&kBicycle6, &kBicycle6, &kUnicycle4}),
   };
   return all;
 }
@@ -157,10 +156,10 @@ double at_least(const json& v, const std::string& path, double lo, bool strict) 
 }
 
 int integer(const json& v, const std::string& path) {
-  if (!v.is_number_integer())
-    fail(path, "expected a whole number, got " + described(v));
-  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 1000000u
-                             : (v.get<std::int64_t>() < -1000000 || v.get<std::int64_t>() > 1000000))
+  if (!v.is_number_integer()) fail(path, "expected a whole number, got " + described(v));
+  if (v.is_number_unsigned()
+          ? v.get<std::uint64_t>() > 1000000u
+          : (v.get<std::int64_t>() < -1000000 || v.get<std::int64_t>() > 1000000))
     fail(path, "whole number " + v.dump() + " is out of range");
   return int(v.get<std::int64_t>());
 }
@@ -229,8 +228,8 @@ planner::CostTerm<double> read_term(const json& v, const std::string& path, cons
     const int s = integer(f.required("state_index"), f.at("state_index"));
     if (s < 0 || s >= m.states)
       fail(f.at("state_index"), std::to_string(s) + " out of range (a " + m.name +
-                                    " state has indices 0.." + std::to_string(m.states - 1) +
-                                    ": " + m.state_layout + ")");
+                                    " state has indices 0.." + std::to_string(m.states - 1) + ": " +
+                                    m.state_layout + ")");
     t.state_index = std::int8_t(s);
   } else {
     forbid(f, "state_index", "only state_ref terms have a state_index");
@@ -291,9 +290,9 @@ void read_list(const Fields& f, const json& v, const char* key, const char* one,
 
 PlayerScenario read_player(const json& v, const std::string& path, const Shape& sh, int i,
                            int& terms_so_far, int& rows_so_far) {
-  const Fields f(v, path,
-                 {"name", "model", "wheelbase_m", "x0", "input_weights", "lane", "terms",
-                  "constraints"});
+  const Fields f(
+      v, path,
+      {"name", "model", "wheelbase_m", "x0", "input_weights", "lane", "terms", "constraints"});
   const ModelInfo& m = *sh.models[std::size_t(i)];
   PlayerScenario p;
   p.model = m.name;
@@ -301,14 +300,14 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
   if (!good_name(p.name))
     fail(f.at("name"), "\"" + p.name + "\" must be letters, digits and _ (it names MuJoCo bodies)");
   if (f.has("model") && text(v.at("model"), f.at("model")) != m.name)
-    fail(f.at("model"), "the " + std::string(sh.game) + " game has a " + m.name +
-                            " as player " + std::to_string(i) + ", not \"" +
-                            v.at("model").get<std::string>() + "\"");
+    fail(f.at("model"), "the " + std::string(sh.game) + " game has a " + m.name + " as player " +
+                            std::to_string(i) + ", not \"" + v.at("model").get<std::string>() +
+                            "\"");
   if (m.steering)
     p.wheelbase_m = at_least(f.required("wheelbase_m"), f.at("wheelbase_m"), 0.0, true);
   else
-    forbid(f, "wheelbase_m", std::string("only bicycle6 players have a wheelbase; this one is a ") +
-                                 m.name);
+    forbid(f, "wheelbase_m",
+           std::string("only bicycle6 players have a wheelbase; this one is a ") + m.name);
   p.x0 = numbers(f.required("x0"), f.at("x0"), std::size_t(m.states), m.state_layout, m.name,
                  "state", false);
   p.input_weights = numbers(f.required("input_weights"), f.at("input_weights"),
@@ -337,10 +336,12 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
   }
   p.lane_half_width_m = at_least(lane.required("half_width_m"), lane.at("half_width_m"), 0.0, true);
 
-  read_list(f, v, "terms", "cost term", sh.max_terms, terms_so_far, sh,
-            [&](const json& t, const std::string& at) { p.terms.push_back(read_term(t, at, sh, i)); });
-  read_list(f, v, "constraints", "constraint", sh.max_rows, rows_so_far, sh,
-            [&](const json& r, const std::string& at) { p.rows.push_back(read_row(r, at, sh, i)); });
+  read_list(
+      f, v, "terms", "cost term", sh.max_terms, terms_so_far, sh,
+      [&](const json& t, const std::string& at) { p.terms.push_back(read_term(t, at, sh, i)); });
+  read_list(
+      f, v, "constraints", "constraint", sh.max_rows, rows_so_far, sh,
+      [&](const json& r, const std::string& at) { p.rows.push_back(read_row(r, at, sh, i)); });
   return p;
 }
 
@@ -371,7 +372,8 @@ Scenario read(const json& root) {
   if (f.has("window_anchor"))
     s.anchor = choice<planner::WindowAnchor>(root.at("window_anchor"), "window_anchor", kAnchors);
   if (f.has("state_regularisation"))
-    s.state_regularisation = at_least(root.at("state_regularisation"), "state_regularisation", 0, false);
+    s.state_regularisation =
+        at_least(root.at("state_regularisation"), "state_regularisation", 0, false);
   if (f.has("control_regularisation"))
     s.control_regularisation =
         at_least(root.at("control_regularisation"), "control_regularisation", 0, false);
@@ -543,14 +545,15 @@ bool builtin_scenario(const std::string& game, double t_adv_s, Scenario& out) {
   return true;
 }
 
-std::string explain_rejection(planner::InputError e, const Scenario& s, double t_adv_s,
-                              int steps) {
+std::string explain_rejection(planner::InputError e, const Scenario& s, double t_adv_s, int steps) {
   std::string why;
   switch (e) {
     case planner::InputError::bad_window:
-      why = "t_adv_s = " + number_text(t_adv_s) + " s: the adversarial window must lie within the "
-            "horizon [0, " + number_text(steps * s.dt_s) + "] s (" + std::to_string(steps) +
-            " steps of " + number_text(s.dt_s) + " s)";
+      why = "t_adv_s = " + number_text(t_adv_s) +
+            " s: the adversarial window must lie within the "
+            "horizon [0, " +
+            number_text(steps * s.dt_s) + "] s (" + std::to_string(steps) + " steps of " +
+            number_text(s.dt_s) + " s)";
       break;
     case planner::InputError::non_finite_state:
       why = "x0 is not finite";

@@ -19,15 +19,15 @@
 namespace vigil::tools {
 
 struct PlayerScenario {
-  std::string name;   // [A-Za-z0-9_]+: it also names the player's MuJoCo bodies in SIL
-  std::string model;  // "bicycle6" | "unicycle4", fixed by the game
+  std::string name;          // [A-Za-z0-9_]+: it also names the player's MuJoCo bodies in SIL
+  std::string model;         // "bicycle6" | "unicycle4", fixed by the game
   double wheelbase_m = 0.0;  // bicycle6 only
-  std::vector<double> x0;             // the model's state, its units
+  std::vector<double> x0;    // the model's state, its units
   std::vector<double> input_weights;  // diagonal of R_ii, the model's control order
   std::vector<std::array<double, 2>> lane_points_m;
   double lane_half_width_m = 0.0;
-  std::vector<planner::CostTerm<double>> terms;       // player = this player's index
-  std::vector<planner::ConstraintRow<double>> rows;   // owner = this player's index
+  std::vector<planner::CostTerm<double>> terms;      // player = this player's index
+  std::vector<planner::ConstraintRow<double>> rows;  // owner = this player's index
 };
 
 struct Scenario {
@@ -76,7 +76,8 @@ Scenario scenario_of(const Spec& spec, const char* game, double t_adv_s) {
     p.name = spec.names[i] ? spec.names[i] : "";
     p.model = P::model_name[i];
     if constexpr (P::has_steering[i]) p.wheelbase_m = double(std::get<i>(spec.models).wheelbase_m);
-    for (int a = 0; a < P::state_dim[i]; ++a) p.x0.push_back(double(spec.x0(P::state_offset[i] + a)));
+    for (int a = 0; a < P::state_dim[i]; ++a)
+      p.x0.push_back(double(spec.x0(P::state_offset[i] + a)));
     for (int a = 0; a < P::control_dim[i]; ++a)
       p.input_weights.push_back(double(spec.input_weight(P::control_offset[i] + a)));
     const auto& lane = spec.lanes[i];
@@ -86,8 +87,8 @@ Scenario scenario_of(const Spec& spec, const char* game, double t_adv_s) {
   });
   for (int t = 0; t < spec.num_terms; ++t) {
     const auto& in = spec.terms[t];
-    planner::CostTerm<double> term{in.kind, in.phase, in.player, in.other, in.state_index,
-                                   double(in.weight), double(in.ref)};
+    planner::CostTerm<double> term{in.kind,        in.phase,          in.player,     in.other,
+                                   in.state_index, double(in.weight), double(in.ref)};
     s.players[in.player].terms.push_back(term);
   }
   for (int r = 0; r < spec.num_rows; ++r) {
@@ -131,7 +132,8 @@ std::string to_game_spec(const Scenario& s, double t_adv_s, Spec& spec) {
       spec.input_weight(P::control_offset[i] + a) = Scalar(p.input_weights[a]);
     auto& lane = spec.lanes[i];
     if (int(p.lane_points_m.size()) > Spec::Lane::kMaxPoints) {
-      error = "players[" + std::to_string(i) + "].lane.points_m: too many points for the compiled lane";
+      error =
+          "players[" + std::to_string(i) + "].lane.points_m: too many points for the compiled lane";
       return;
     }
     lane.count = int(p.lane_points_m.size());
@@ -139,11 +141,11 @@ std::string to_game_spec(const Scenario& s, double t_adv_s, Spec& spec) {
       lane.points[k] << Scalar(p.lane_points_m[k][0]), Scalar(p.lane_points_m[k][1]);
     lane.half_width_m = Scalar(p.lane_half_width_m);
     for (const auto& t : p.terms) {
-      const planner::CostTerm<Scalar> term{t.kind,  t.phase,          std::int8_t(i), t.other,
+      const planner::CostTerm<Scalar> term{t.kind,        t.phase,          std::int8_t(i), t.other,
                                            t.state_index, Scalar(t.weight), Scalar(t.ref)};
       if (!spec.add_term(term) && error.empty())
-        error = "more cost terms than the compiled game holds (" +
-                std::to_string(Spec::kMaxTerms) + ")";
+        error = "more cost terms than the compiled game holds (" + std::to_string(Spec::kMaxTerms) +
+                ")";
     }
     for (const auto& r : p.rows) {
       const planner::ConstraintRow<Scalar> row{r.kind, std::int8_t(i), r.other, Scalar(r.bound)};

@@ -12,7 +12,8 @@ const char* const kSolveUsage =
     "                   --out FILE.json\n"
     "       vigil-solve --scenario-file SCENARIO.json [--t-adv SECONDS] [--steps 100|150]\n"
     "                   [--warm-start FILE.json] [--max-iterations N] --out FILE.json\n"
-    "       vigil-solve --dump-scenario oncoming|intersection [--t-adv SECONDS] --out SCENARIO.json\n";
+    "       vigil-solve --dump-scenario oncoming|intersection [--t-adv SECONDS] --out "
+    "SCENARIO.json\n";
 
 namespace {
 

@@ -10,7 +10,7 @@ struct SolveArgs {
   std::string scenario_file;  // a vigil.scenario/1 file instead of a built-in scenario
   std::string dump_scenario;  // a built-in scenario to write as a file, nothing solved
   double t_adv_s = -1.0;
-  bool t_adv_given = false;   // a scenario file's own t_adv_s holds unless --t-adv is given
+  bool t_adv_given = false;  // a scenario file's own t_adv_s holds unless --t-adv is given
   int steps = 150;
   std::string warm_start;  // empty: cold start
   std::string out;

@@ -20,10 +20,14 @@ bool parse_behaviour(const std::string& text, Behaviour& out) {
 
 const char* to_string(Behaviour b) {
   switch (b) {
-    case Behaviour::cooperative: return "cooperative";
-    case Behaviour::distracted: return "distracted";
-    case Behaviour::aggressive: return "aggressive";
-    case Behaviour::replay: return "replay";
+    case Behaviour::cooperative:
+      return "cooperative";
+    case Behaviour::distracted:
+      return "distracted";
+    case Behaviour::aggressive:
+      return "aggressive";
+    case Behaviour::replay:
+      return "replay";
   }
   return "?";
 }
@@ -50,7 +54,8 @@ bool load_replay(const std::string& path, std::vector<ReplaySample>& out, std::s
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
     ReplaySample s{};
-    if (!(fields >> s.t_s >> s.x_m >> s.y_m >> s.v_m_s) || !std::isfinite(s.t_s + s.x_m + s.y_m + s.v_m_s)) {
+    if (!(fields >> s.t_s >> s.x_m >> s.y_m >> s.v_m_s) ||
+        !std::isfinite(s.t_s + s.x_m + s.y_m + s.v_m_s)) {
       error = path + ":" + std::to_string(number) + ": expected 't,x,y,v' (s, m, m, m/s)";
       return false;
     }
@@ -97,7 +102,8 @@ AgentTargets AgentController::targets(double t_s, const AgentView& self, double 
         // Drift toward the ego's side: shift the lane target by a smooth bump.
         const double bump = std::sin(3.141592653589793 * into / lapse_.duration_s);
         const double side_of_ego =
-            planner::control::lane_error(lane_, ego_x, ego_y, self.theta).lateral_m > 0 ? 1.0 : -1.0;
+            planner::control::lane_error(lane_, ego_x, ego_y, self.theta).lateral_m > 0 ? 1.0
+                                                                                        : -1.0;
         e.lateral_m -= side_of_ego * lapse_.offset_m * bump;
       }
       break;
@@ -105,8 +111,7 @@ AgentTargets AgentController::targets(double t_s, const AgentView& self, double 
     case Behaviour::cooperative:
       break;
   }
-  if (!self.is_car)
-    return {clampd(0.3 * e.lateral_m - 1.5 * e.heading_rad, 1.0), speed};
+  if (!self.is_car) return {clampd(0.3 * e.lateral_m - 1.5 * e.heading_rad, 1.0), speed};
   return {clampd(0.12 * e.lateral_m - 0.8 * e.heading_rad, 0.3), speed};
 }
 

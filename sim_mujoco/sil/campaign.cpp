@@ -36,12 +36,21 @@ std::string fmt(double v, int decimals) {
 }
 
 pid_t spawn(const std::string& exe, const SilOptions& o, const Job& j) {
-  std::vector<std::string> args = {exe, o.scenario_file.empty() ? "--scenario" : "--scenario-file",
+  std::vector<std::string> args = {exe,
+                                   o.scenario_file.empty() ? "--scenario" : "--scenario-file",
                                    o.scenario_file.empty() ? o.scenario : o.scenario_file,
-                                   "--t-adv", fmt(j.t_adv_s, 3),
-                                   "--behavior", to_string(j.behaviour), "--seed",
-                                   std::to_string(j.seed), "--duration", fmt(o.duration_s, 3),
-                                   "--out", j.dir, "--no-plots", "--quiet"};
+                                   "--t-adv",
+                                   fmt(j.t_adv_s, 3),
+                                   "--behavior",
+                                   to_string(j.behaviour),
+                                   "--seed",
+                                   std::to_string(j.seed),
+                                   "--duration",
+                                   fmt(o.duration_s, 3),
+                                   "--out",
+                                   j.dir,
+                                   "--no-plots",
+                                   "--quiet"};
   if (!o.models_dir.empty()) args.insert(args.end(), {"--models", o.models_dir});
   if (!o.replay_file.empty()) args.insert(args.end(), {"--replay", o.replay_file});
   std::vector<char*> argv;
@@ -83,7 +92,8 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
     if (pid < 0) break;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       ++failures;
-      std::fprintf(stderr, "\nvigil-sil: run %s failed (status %d)\n", jobs[running[pid]].dir.c_str(), status);
+      std::fprintf(stderr, "\nvigil-sil: run %s failed (status %d)\n",
+                   jobs[running[pid]].dir.c_str(), status);
     }
     running.erase(pid);
     ++done;
@@ -121,19 +131,22 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
   auto minimum = [](const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
   };
-  std::printf("| behaviour | T_adv (s) | runs | collisions | ended in SAFE_STOP | min sep. median (m) | "
-              "min sep. worst (m) | progress median (m) | peak jerk median (m/s^3) | "
-              "peak lat. acc. median (m/s^2) | solve p99 median (ms) |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| behaviour | T_adv (s) | runs | collisions | ended in SAFE_STOP | min sep. median (m) | "
+      "min sep. worst (m) | progress median (m) | peak jerk median (m/s^3) | "
+      "peak lat. acc. median (m/s^2) | solve p99 median (ms) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [key, r] : rows)
-    std::printf("| %s | %.1f | %d | %d (%.0f %%) | %d | %.2f | %.2f | %.1f | %.2f | %.2f | %.2f |\n",
-                to_string(Behaviour(key.first)), key.second, r.runs, r.collisions,
-                100.0 * r.collisions / std::max(1, r.runs), r.safe_stops, median(r.sep), minimum(r.sep),
-                median(r.progress), median(r.jerk), median(r.lat), median(r.solve_p99));
+    std::printf(
+        "| %s | %.1f | %d | %d (%.0f %%) | %d | %.2f | %.2f | %.1f | %.2f | %.2f | %.2f |\n",
+        to_string(Behaviour(key.first)), key.second, r.runs, r.collisions,
+        100.0 * r.collisions / std::max(1, r.runs), r.safe_stops, median(r.sep), minimum(r.sep),
+        median(r.progress), median(r.jerk), median(r.lat), median(r.solve_p99));
   std::filesystem::create_directories(o.out_dir);
   std::ofstream(o.out_dir + "/campaign.json") << all.dump(1) << '\n';
   if (o.plots) {
-    const std::string cmd = "/usr/bin/python3 '" + scripts_dir + "/plot_campaign.py' '" + o.out_dir + "'";
+    const std::string cmd =
+        "/usr/bin/python3 '" + scripts_dir + "/plot_campaign.py' '" + o.out_dir + "'";
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "vigil-sil: campaign plot failed\n");
   }
   if (failures > 0) {

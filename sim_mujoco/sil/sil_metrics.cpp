@@ -11,7 +11,11 @@ struct Box {
 
 Box make_box(const double s[3], const Footprint& f) {
   const double fx = std::sin(s[2]), fy = std::cos(s[2]);
-  return {s[0] + f.centre_ahead_m * fx, s[1] + f.centre_ahead_m * fy, fx, fy, 0.5 * f.length_m,
+  return {s[0] + f.centre_ahead_m * fx,
+          s[1] + f.centre_ahead_m * fy,
+          fx,
+          fy,
+          0.5 * f.length_m,
           0.5 * f.width_m};
 }
 

@@ -29,12 +29,15 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
 }  // namespace
 
 const char* sil_usage() {
-  return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv S]\n"
+  return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv "
+         "S]\n"
          "                [--behavior cooperative|distracted|aggressive|replay]\n"
-         "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] [--replay FILE.csv]\n"
+         "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] "
+         "[--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
-         "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list 0,1,2.5,4]\n"
+         "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list "
+         "0,1,2.5,4]\n"
          "                [--behaviors distracted,aggressive]\n"
          "                [--seeds 20] [--duration S] [--jobs N] --out DIR\n"
          "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
@@ -83,7 +86,8 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.t_adv_s = v;
       o.t_adv_given = true;
     } else if (flag == "--behavior" || flag == "--behaviour") {
-      if (!parse_behaviour(value, o.behaviour)) return need("cooperative, distracted, aggressive or replay");
+      if (!parse_behaviour(value, o.behaviour))
+        return need("cooperative, distracted, aggressive or replay");
     } else if (flag == "--seed") {
       if (!number(value, 0, 1e15, v) || v != std::floor(v)) return need("a whole number >= 0");
       o.seed = std::uint64_t(v);
@@ -92,7 +96,8 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       if (!number(value, 0.1, 600, v)) return need("seconds in [0.1, 600]");
       o.duration_s = v;
     } else if (flag == "--domain") {
-      if (!number(value, 0, 4e9, v) || v != std::floor(v)) return need("a DDS domain id (a whole number)");
+      if (!number(value, 0, 4e9, v) || v != std::floor(v))
+        return need("a DDS domain id (a whole number)");
       o.domain = long(v);
     } else if (flag == "--out") {
       o.out_dir = value;
@@ -118,7 +123,8 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.sensors.nan_from_s = w[0];
       o.sensors.nan_until_s = w[1];
     } else if (flag == "--t-adv-list") {
-      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv)) return need("comma-separated seconds in [0, 15]");
+      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv))
+        return need("comma-separated seconds in [0, 15]");
     } else if (flag == "--behaviors" || flag == "--behaviours") {
       o.campaign_behaviours.clear();
       std::stringstream in(value);
@@ -130,10 +136,12 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       }
       if (o.campaign_behaviours.empty()) return need("comma-separated behaviours");
     } else if (flag == "--seeds") {
-      if (!number(value, 1, 10000, v) || v != std::floor(v)) return need("a whole number in [1, 10000]");
+      if (!number(value, 1, 10000, v) || v != std::floor(v))
+        return need("a whole number in [1, 10000]");
       o.campaign_seeds = int(v);
     } else if (flag == "--jobs") {
-      if (!number(value, 1, 256, v) || v != std::floor(v)) return need("a whole number in [1, 256]");
+      if (!number(value, 1, 256, v) || v != std::floor(v))
+        return need("a whole number in [1, 256]");
       o.jobs = int(v);
     } else {
       error = "unknown argument '" + flag + "'";

@@ -91,8 +91,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       const double planned = double(std::get<I>(spec.models).wheelbase_m);
       const int car = car_index++;
       if (std::fabs(planned - world->wheelbase_m(car)) > 1e-9)
-        std::fprintf(stderr, "vigil-sil: note: %s's planned wheelbase %.3f m differs from the "
-                             "simulated car's %.3f m\n",
+        std::fprintf(stderr,
+                     "vigil-sil: note: %s's planned wheelbase %.3f m differs from the "
+                     "simulated car's %.3f m\n",
                      world->car_name(car).c_str(), planned, world->wheelbase_m(car));
     }
   });
@@ -135,7 +136,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       int dim = 0;
       driver.truth(a, x, dim);
       sep = std::min(sep, std::hypot(x[0] - ego[0], x[1] - ego[1]));
-      const bool hit = dim == 6 ? boxes_overlap(ego, x, car) : point_to_box_m(ego, x[0], x[1], car) < 0.3;
+      const bool hit =
+          dim == 6 ? boxes_overlap(ego, x, car) : point_to_box_m(ego, x[0], x[1], car) < 0.3;
       if (hit && !m.collision) {
         m.collision = true;
         m.collision_time_s = t_s;
@@ -146,7 +148,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       m.min_separation_m = sep;
       m.min_separation_time_s = t_s;
     }
-    const double lateral = std::fabs(planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m);
+    const double lateral =
+        std::fabs(planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m);
     m.max_lateral_offset_m = std::max(m.max_lateral_offset_m, lateral);
     const bool out = lateral > ego_lane.half_width_m;
     if (out && !m.out_of_lane) ++m.lane_departures;
@@ -156,7 +159,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     m.peak_jerk_m_s3 = std::max(m.peak_jerk_m_s3, std::fabs(driver.last_command().jerk_m_s3));
   });
 
-  if (loop.init(hal, spec, firmware::LoopConfig{}) != firmware::PlannerLoop<Spec>::InitError::none) {
+  if (loop.init(hal, spec, firmware::LoopConfig{}) !=
+      firmware::PlannerLoop<Spec>::InitError::none) {
     std::fprintf(stderr, "vigil-sil: the loop refused its configuration: %s\n",
                  firmware::to_string(loop.config_error()));
     return 2;
@@ -199,7 +203,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     if (!o.quiet && (c + 1) % 10 == 0) {
       std::fprintf(stderr, "\rvigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s",
                    double(clock.now_us()) * 1e-6, o.duration_s, hal::to_string(loop.mode()),
-                   m.min_separation_m, loop.last_solve_us() * 1e-3, m.collision ? " COLLISION" : "");
+                   m.min_separation_m, loop.last_solve_us() * 1e-3,
+                   m.collision ? " COLLISION" : "");
       std::fflush(stderr);
     }
   }
@@ -251,7 +256,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   json transitions = json::array();
   for (const hal::EventFrame& e : telemetry.events())
     if (e.code == hal::EventCode::mode_change)
-      transitions.push_back({{"t", double(e.time_us) * 1e-6}, {"from", hal::to_string(e.from)},
+      transitions.push_back({{"t", double(e.time_us) * 1e-6},
+                             {"from", hal::to_string(e.from)},
                              {"to", hal::to_string(e.mode)}});
   summary["mode_transitions"] = transitions;
   summary["sensor_dropouts"] = states.dropouts();
@@ -260,12 +266,12 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["cycles"] = k.cycles;
   std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << '\n';
   if (!o.quiet)
-    std::printf("vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "
-                "%.1fx real time -> %s\n",
-                o.scenario.c_str(), to_string(o.behaviour), o.t_adv_s,
-                (unsigned long long)o.seed, m.collision ? "COLLISION" : "no collision",
-                m.min_separation_m, hal::to_string(loop.mode()), o.duration_s / wall_s,
-                o.out_dir.c_str());
+    std::printf(
+        "vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "
+        "%.1fx real time -> %s\n",
+        o.scenario.c_str(), to_string(o.behaviour), o.t_adv_s, (unsigned long long)o.seed,
+        m.collision ? "COLLISION" : "no collision", m.min_separation_m, hal::to_string(loop.mode()),
+        o.duration_s / wall_s, o.out_dir.c_str());
   return 0;
 }
 

@@ -23,9 +23,9 @@ struct SensorModel {
   double position_noise_m = 0.0;
   double heading_noise_rad = 0.0;
   double speed_noise_m_s = 0.0;
-  double latency_s = 0.0;      // at most kMaxLatencySteps physics steps
-  double dropout_rate = 0.0;   // per read and agent
-  double nan_from_s = -1.0;    // ego state NaN in [nan_from_s, nan_until_s)
+  double latency_s = 0.0;     // at most kMaxLatencySteps physics steps
+  double dropout_rate = 0.0;  // per read and agent
+  double nan_from_s = -1.0;   // ego state NaN in [nan_from_s, nan_until_s)
   double nan_until_s = -1.0;
 };
 

@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   if (o.models_dir.empty()) o.models_dir = VIGIL_SIM_MODELS_DIR;
   char self[PATH_MAX] = {};
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (o.campaign) return run_campaign(o, n > 0 ? std::string(self, std::size_t(n)) : argv[0], VIGIL_SIM_SCRIPTS_DIR);
+  if (o.campaign)
+    return run_campaign(o, n > 0 ? std::string(self, std::size_t(n)) : argv[0],
+                        VIGIL_SIM_SCRIPTS_DIR);
   const int code = run_sil(o, o.models_dir);
   if (code == 0 && o.plots) {
     const std::string cmd = std::string("/usr/bin/python3 '") + VIGIL_SIM_SCRIPTS_DIR +

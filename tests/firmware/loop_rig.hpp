@@ -13,25 +13,48 @@ namespace vigil::test {
 
 using OncomingSpec = planner::scenario::OncomingSpec<double, 150>;
 
-enum class Fault { none, nan_ego, stale, missing_agent, not_valid, wrong_dim, out_of_range, read_fails };
+enum class Fault {
+  none,
+  nan_ego,
+  stale,
+  missing_agent,
+  not_valid,
+  wrong_dim,
+  out_of_range,
+  read_fails
+};
 
 // Passes the plant's measurements through, corrupted as the test says.
 class FaultyStates final : public hal::VehicleStateSource {
  public:
-  FaultyStates(hal::VehicleStateSource& inner, const hal::Clock& clock) : inner_(inner), clock_(clock) {}
+  FaultyStates(hal::VehicleStateSource& inner, const hal::Clock& clock)
+      : inner_(inner), clock_(clock) {}
   bool read(hal::VehicleStates& out) override {
     if (fault == Fault::read_fails) return false;
     if (!inner_.read(out)) return false;
     hal::AgentState& ego = out.agent[0];
     switch (fault) {
-      case Fault::nan_ego: ego.x[1] = std::numeric_limits<double>::quiet_NaN(); break;
-      case Fault::stale: ego.stamp_us -= 1000000; break;
-      case Fault::missing_agent: out.count = 1; break;
-      case Fault::not_valid: out.agent[1].valid = false; break;
-      case Fault::wrong_dim: out.agent[1].dim = 4; break;
-      case Fault::out_of_range: ego.x[3] = 100.0; break;
+      case Fault::nan_ego:
+        ego.x[1] = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case Fault::stale:
+        ego.stamp_us -= 1000000;
+        break;
+      case Fault::missing_agent:
+        out.count = 1;
+        break;
+      case Fault::not_valid:
+        out.agent[1].valid = false;
+        break;
+      case Fault::wrong_dim:
+        out.agent[1].dim = 4;
+        break;
+      case Fault::out_of_range:
+        ego.x[3] = 100.0;
+        break;
       case Fault::none:
-      case Fault::read_fails: break;
+      case Fault::read_fails:
+        break;
     }
     return true;
   }

@@ -134,4 +134,3 @@ void free(void* p) noexcept {
 }
 }  // extern "C"
 #endif
-

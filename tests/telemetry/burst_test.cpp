@@ -26,7 +26,8 @@ std::vector<double> timed_cycles(Rig& rig, int n) {
   for (int c = 0; c < n; ++c) {
     const auto t0 = std::chrono::steady_clock::now();
     rig.cycles(1);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   return us;
 }
@@ -73,9 +74,10 @@ TEST(TelemetryBurst, FullRingIsCountedNotBlocking) {
   EXPECT_EQ(rig.loop().counters().telemetry_down_cycles, 0u);  // full is not down
   // Refusing costs the loop nothing measurable next to its work (the
   // ratio is generous: a loaded 2-core machine).
-  std::printf("median cycle: %.0f us with the ring full, %.0f us into a null sink (ratio %.3f)\n", full_us,
-              off_us, full_us / off_us);
-  EXPECT_LT(full_us, 1.5 * off_us) << "median cycle " << full_us << " us full, " << off_us << " us off";
+  std::printf("median cycle: %.0f us with the ring full, %.0f us into a null sink (ratio %.3f)\n",
+              full_us, off_us, full_us / off_us);
+  EXPECT_LT(full_us, 1.5 * off_us)
+      << "median cycle " << full_us << " us full, " << off_us << " us off";
 
   // The writer runs again: the queued statuses arrive, then a gap, then
   // statuses that carry the drop count.

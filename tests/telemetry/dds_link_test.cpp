@@ -37,9 +37,9 @@ TEST(DdsLink, EveryStatusAndEventArrivesInOrder) {
   }
   ASSERT_TRUE(pub.publish(hal::TrajectoryFrame{}));
   Received got;
-  ASSERT_TRUE(poll_until(sub, got, 10, [&] {
-    return got.status.size() >= kStatus && got.events.size() >= kEvents;
-  })) << got.status.size() << " status, " << got.events.size() << " events";
+  ASSERT_TRUE(poll_until(
+      sub, got, 10, [&] { return got.status.size() >= kStatus && got.events.size() >= kEvents; }))
+      << got.status.size() << " status, " << got.events.size() << " events";
   ASSERT_EQ(got.status.size(), kStatus);
   for (std::uint32_t s = 0; s < kStatus; ++s) {
     EXPECT_EQ(got.status[s].seq, s);
@@ -68,9 +68,9 @@ TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
   hal::dds::TelemetrySubscriber sub;
   ASSERT_TRUE(sub.start(test_domain(), error)) << error;
   Received got;
-  ASSERT_TRUE(poll_until(sub, got, 10, [&] {
-    return !got.status.empty() && got.status.back().seq == kStatus - 1;
-  })) << "received " << got.status.size();
+  ASSERT_TRUE(poll_until(
+      sub, got, 10, [&] { return !got.status.empty() && got.status.back().seq == kStatus - 1; }))
+      << "received " << got.status.size();
   // Transient-local: the writer's last `writer_depth` samples, in order
   // (Cyclone keeps only 1 unless the durability service's depth says more).
   const auto depth = std::uint32_t(hal::dds::topic_info(hal::dds::Topic::status).writer_depth);

@@ -45,8 +45,8 @@ bool poll_until(hal::dds::TelemetrySubscriber& sub, Received& got, double timeou
 }
 
 // Waits until publisher and subscriber have discovered each other.
-inline bool wait_matched(const hal::dds::DdsTelemetry& pub, const hal::dds::TelemetrySubscriber& sub,
-                         double timeout_s = 10) {
+inline bool wait_matched(const hal::dds::DdsTelemetry& pub,
+                         const hal::dds::TelemetrySubscriber& sub, double timeout_s = 10) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (pub.max_subscribers() < 1 || sub.publishers() < 1) {
     if (std::chrono::steady_clock::now() > end) return false;

@@ -50,7 +50,8 @@ TEST(LoopNoHeapDds, ThousandCyclesWithTelemetryOnAllocateNothingOnTheLoopThread)
 }
 
 TEST(LoopNoHeapDds, PlantedDdsCallOnTheLoopThreadIsCaught) {
-  if (!kCountsMalloc) GTEST_SKIP() << "AddressSanitizer owns malloc: Cyclone's C allocations are not counted";
+  if (!kCountsMalloc)
+    GTEST_SKIP() << "AddressSanitizer owns malloc: Cyclone's C allocations are not counted";
   std::string error;
   AllocationCounts c;
   {

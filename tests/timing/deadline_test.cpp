@@ -57,8 +57,8 @@ TEST(Deadline, LongSolveIsStoppedByItsBudgetAndCommandsKeepFlowing) {
   RealTimeRig<Spec> rig;
   firmware::LoopConfig cfg;
   cfg.solve_budget_us = 20000;
-  ASSERT_TRUE(rig.start(planner::scenario::intersection<double, 150>(planner::steps_before(0.5, 0.1)),
-                        cfg));
+  ASSERT_TRUE(rig.start(
+      planner::scenario::intersection<double, 150>(planner::steps_before(0.5, 0.1)), cfg));
   for (int c = 0; c < 11; ++c) rig.loop().run_cycle();
   const hal::LoopCounters& k = rig.loop().counters();
   EXPECT_GE(k.overruns, 1u) << "the budget never bound: the test lost its point";

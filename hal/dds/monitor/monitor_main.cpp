@@ -25,7 +25,8 @@ const char* kUsage =
     "usage: vigil-monitor [--domain N] [--once] [--record FILE.jsonl] [--duration S]\n"
     "                     [--until-done] [--wait S] [--no-view] [--refresh-ms MS]\n"
     "  live view of a Vigil run's telemetry over DDS (refreshes in place; Ctrl-C quits)\n"
-    "  --once        print one snapshot as soon as a status arrives, then exit (1: none in --wait s)\n"
+    "  --once        print one snapshot as soon as a status arrives, then exit (1: none in --wait "
+    "s)\n"
     "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
     "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
     "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n";
@@ -108,14 +109,18 @@ int main(int argc, char** argv) {
   const int shown_domain = domain == DDS_DOMAIN_DEFAULT ? -1 : int(domain);
   vigil::monitor::MonitorState state;
   const Clock::time_point start = Clock::now();
-  auto since_start = [&](Clock::time_point t) { return std::chrono::duration<double>(t - start).count(); };
+  auto since_start = [&](Clock::time_point t) {
+    return std::chrono::duration<double>(t - start).count();
+  };
   auto write = [&](const std::string& line) {
     if (record.is_open()) record << line << '\n';
   };
   auto gap = [&](const char* topic, std::uint32_t missing, std::uint32_t seq, double rx) {
     if (missing == 0) return;
     write(vigil::monitor::gap_line(topic, missing, seq, rx));
-    if (!o.view) std::fprintf(stderr, "vigil-monitor: GAP: %u %s samples lost before seq %u\n", missing, topic, seq);
+    if (!o.view)
+      std::fprintf(stderr, "vigil-monitor: GAP: %u %s samples lost before seq %u\n", missing, topic,
+                   seq);
   };
   vigil::hal::dds::SampleHandlers h;
   h.status = [&](const vigil_telemetry_PlannerStatus& s) {

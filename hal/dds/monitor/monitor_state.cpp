@@ -48,15 +48,20 @@ std::string event_detail(const vigil_telemetry_Event& e) {
     case vigil_telemetry_EVENT_INPUT_REJECTED:
       return e.detail < unsigned(hal::kRejectReasons) ? hal::to_string(hal::RejectReason(e.detail))
                                                       : format("reason %u", e.detail);
-    case vigil_telemetry_EVENT_FALLBACK: return format("%u in a row", e.detail);
-    case vigil_telemetry_EVENT_OVERRUN: return format("solve %.2f ms", e.detail * 1e-3);
-    case vigil_telemetry_EVENT_SLIP: return format("%u cycles missed", e.detail);
-    case vigil_telemetry_EVENT_INFEASIBLE_PLAN: return "executed, flagged";
+    case vigil_telemetry_EVENT_FALLBACK:
+      return format("%u in a row", e.detail);
+    case vigil_telemetry_EVENT_OVERRUN:
+      return format("solve %.2f ms", e.detail * 1e-3);
+    case vigil_telemetry_EVENT_SLIP:
+      return format("%u cycles missed", e.detail);
+    case vigil_telemetry_EVENT_INFEASIBLE_PLAN:
+      return "executed, flagged";
   }
   return format("%u", e.detail);
 }
 
-std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s, Clock::time_point rx) {
+std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s,
+                                      Clock::time_point rx) {
   const std::uint32_t missing = status_seq_.see(s.seq);
   if (missing > 0) last_gap_ = format("%u status samples lost before seq %u", missing, s.seq);
   last_ = s;
@@ -86,7 +91,8 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
   double loop_hz = 0, rx_hz = 0;
   if (recent_.size() >= 2) {
     const double dt_loop = double(recent_.back().first - recent_.front().first) * 1e-6;
-    const double dt_rx = std::chrono::duration<double>(recent_.back().second - recent_.front().second).count();
+    const double dt_rx =
+        std::chrono::duration<double>(recent_.back().second - recent_.front().second).count();
     const double n = double(recent_.size() - 1);
     loop_hz = dt_loop > 0 ? n / dt_loop : 0;
     rx_hz = dt_rx > 0 ? n / dt_rx : 0;
@@ -100,14 +106,19 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
   out += format("plan        %s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
                 planner::to_string(planner::SolveStatus(s.solve_status)), unsigned(s.iterations),
                 s.max_violation, s.min_separation_m, s.plan_fresh ? "" : " (not fresh)");
-  out += format("deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks %u\n",
-                c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
-  out += format("telemetry   drops %u  link-down cycles %u\n", c.telemetry_drops, c.telemetry_down_cycles);
-  out += format("received    status %llu (lost %llu in %llu gaps)  events %llu (lost %llu)  plans %llu  states %llu\n",
-                (unsigned long long)status_seq_.received, (unsigned long long)status_seq_.lost,
-                (unsigned long long)status_seq_.gaps, (unsigned long long)event_seq_.received,
-                (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
-                (unsigned long long)states_seq_.received);
+  out += format(
+      "deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks "
+      "%u\n",
+      c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
+  out += format("telemetry   drops %u  link-down cycles %u\n", c.telemetry_drops,
+                c.telemetry_down_cycles);
+  out += format(
+      "received    status %llu (lost %llu in %llu gaps)  events %llu (lost %llu)  plans %llu  "
+      "states %llu\n",
+      (unsigned long long)status_seq_.received, (unsigned long long)status_seq_.lost,
+      (unsigned long long)status_seq_.gaps, (unsigned long long)event_seq_.received,
+      (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
+      (unsigned long long)states_seq_.received);
   if (!last_gap_.empty()) out += "GAP         " + last_gap_ + "\n";
   out += "last events\n";
   for (auto it = events_.rbegin(); it != events_.rend(); ++it)
@@ -117,13 +128,14 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
 }
 
 std::string MonitorState::summary() const {
-  return format("vigil-monitor: status %llu received (seq %u..%u), %llu lost in %llu gaps, %llu restarts; "
-                "events %llu received, %llu lost; plans %llu; states %llu",
-                (unsigned long long)status_seq_.received, status_seq_.first, status_seq_.last,
-                (unsigned long long)status_seq_.lost, (unsigned long long)status_seq_.gaps,
-                (unsigned long long)status_seq_.restarts, (unsigned long long)event_seq_.received,
-                (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
-                (unsigned long long)states_seq_.received);
+  return format(
+      "vigil-monitor: status %llu received (seq %u..%u), %llu lost in %llu gaps, %llu restarts; "
+      "events %llu received, %llu lost; plans %llu; states %llu",
+      (unsigned long long)status_seq_.received, status_seq_.first, status_seq_.last,
+      (unsigned long long)status_seq_.lost, (unsigned long long)status_seq_.gaps,
+      (unsigned long long)status_seq_.restarts, (unsigned long long)event_seq_.received,
+      (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
+      (unsigned long long)states_seq_.received);
 }
 
 }  // namespace vigil::monitor

@@ -23,37 +23,42 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
             {"max_violation", s.max_violation},
             {"cost", std::vector<double>(s.cost, s.cost + s.players)},
             {"min_separation_m", s.min_separation_m}};
-  j["counters"] = {{"cycles", c.cycles},
-                   {"solves", c.solves},
-                   {"solve_us_min", c.solve_us_min},
-                   {"solve_us_max", c.solve_us_max},
-                   {"solve_us_sum", c.solve_us_sum},
-                   {"interval_us_min", c.interval_us_min},
-                   {"interval_us_max", c.interval_us_max},
-                   {"jitter_us_max", c.jitter_us_max},
-                   {"overruns", c.overruns},
-                   {"slips", c.slips},
-                   {"fallbacks", c.fallbacks},
-                   {"infeasible_plans", c.infeasible_plans},
-                   {"rejected_inputs", c.rejected_inputs},
-                   {"rejected_by_reason", std::vector<std::uint32_t>(std::begin(c.rejected_by_reason),
-                                                                     std::end(c.rejected_by_reason))},
-                   {"command_ticks", c.command_ticks},
-                   {"command_late", c.command_late},
-                   {"command_late_us_max", c.command_late_us_max},
-                   {"cold_restarts", c.cold_restarts},
-                   {"commands_saturated", c.commands_saturated},
-                   {"telemetry_drops", c.telemetry_drops},
-                   {"mode_transitions", c.mode_transitions},
-                   {"telemetry_down_cycles", c.telemetry_down_cycles}};
+  j["counters"] = {
+      {"cycles", c.cycles},
+      {"solves", c.solves},
+      {"solve_us_min", c.solve_us_min},
+      {"solve_us_max", c.solve_us_max},
+      {"solve_us_sum", c.solve_us_sum},
+      {"interval_us_min", c.interval_us_min},
+      {"interval_us_max", c.interval_us_max},
+      {"jitter_us_max", c.jitter_us_max},
+      {"overruns", c.overruns},
+      {"slips", c.slips},
+      {"fallbacks", c.fallbacks},
+      {"infeasible_plans", c.infeasible_plans},
+      {"rejected_inputs", c.rejected_inputs},
+      {"rejected_by_reason", std::vector<std::uint32_t>(std::begin(c.rejected_by_reason),
+                                                        std::end(c.rejected_by_reason))},
+      {"command_ticks", c.command_ticks},
+      {"command_late", c.command_late},
+      {"command_late_us_max", c.command_late_us_max},
+      {"cold_restarts", c.cold_restarts},
+      {"commands_saturated", c.commands_saturated},
+      {"telemetry_drops", c.telemetry_drops},
+      {"mode_transitions", c.mode_transitions},
+      {"telemetry_down_cycles", c.telemetry_down_cycles}};
   return j.dump();
 }
 
 std::string record_line(const vigil_telemetry_Event& e, double rx_s) {
-  return json{{"topic", "event"},    {"rx_s", rx_s},
-              {"seq", e.seq},        {"time_us", e.time_us},
-              {"code", event_name(e.code)}, {"from", mode_name(e.from_mode)},
-              {"mode", mode_name(e.mode)},  {"detail", e.detail},
+  return json{{"topic", "event"},
+              {"rx_s", rx_s},
+              {"seq", e.seq},
+              {"time_us", e.time_us},
+              {"code", event_name(e.code)},
+              {"from", mode_name(e.from_mode)},
+              {"mode", mode_name(e.mode)},
+              {"detail", e.detail},
               {"what", event_detail(e)}}
       .dump();
 }
@@ -66,9 +71,14 @@ std::string record_line(const vigil_telemetry_PlannedTrajectory& p, double rx_s)
                       {"y_m", std::vector<double>(a.y_m, a.y_m + p.knots)},
                       {"adv_s", {a.adv_begin_s, a.adv_end_s}}});
   }
-  return json{{"topic", "plan"},       {"rx_s", rx_s},         {"seq", p.seq},
-              {"time_us", p.time_us},  {"plan_t0_us", p.plan_t0_us}, {"fresh", p.fresh},
-              {"knot_dt_us", p.knot_dt_us}, {"agents", agents}}
+  return json{{"topic", "plan"},
+              {"rx_s", rx_s},
+              {"seq", p.seq},
+              {"time_us", p.time_us},
+              {"plan_t0_us", p.plan_t0_us},
+              {"fresh", p.fresh},
+              {"knot_dt_us", p.knot_dt_us},
+              {"agents", agents}}
       .dump();
 }
 
@@ -76,15 +86,26 @@ std::string record_line(const vigil_telemetry_VehicleState& v, double rx_s) {
   json agents = json::array();
   for (int i = 0; i < v.count && i < vigil_telemetry_kMaxAgents; ++i) {
     const vigil_telemetry_AgentState& a = v.agent[i];
-    const int dim = a.dim <= vigil_telemetry_kMaxAgentStates ? a.dim : vigil_telemetry_kMaxAgentStates;
-    agents.push_back({{"stamp_us", a.stamp_us}, {"valid", a.valid}, {"x", std::vector<double>(a.x, a.x + dim)}});
+    const int dim =
+        a.dim <= vigil_telemetry_kMaxAgentStates ? a.dim : vigil_telemetry_kMaxAgentStates;
+    agents.push_back(
+        {{"stamp_us", a.stamp_us}, {"valid", a.valid}, {"x", std::vector<double>(a.x, a.x + dim)}});
   }
-  return json{{"topic", "states"}, {"rx_s", rx_s}, {"seq", v.seq}, {"time_us", v.time_us}, {"agents", agents}}
+  return json{{"topic", "states"},
+              {"rx_s", rx_s},
+              {"seq", v.seq},
+              {"time_us", v.time_us},
+              {"agents", agents}}
       .dump();
 }
 
-std::string gap_line(const char* topic, std::uint32_t missing, std::uint32_t before_seq, double rx_s) {
-  return json{{"topic", "gap"}, {"rx_s", rx_s}, {"of", topic}, {"missing", missing}, {"before_seq", before_seq}}
+std::string gap_line(const char* topic, std::uint32_t missing, std::uint32_t before_seq,
+                     double rx_s) {
+  return json{{"topic", "gap"},
+              {"rx_s", rx_s},
+              {"of", topic},
+              {"missing", missing},
+              {"before_seq", before_seq}}
       .dump();
 }
 

@@ -11,6 +11,7 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s);
 std::string record_line(const vigil_telemetry_Event& e, double rx_s);
 std::string record_line(const vigil_telemetry_PlannedTrajectory& p, double rx_s);
 std::string record_line(const vigil_telemetry_VehicleState& v, double rx_s);
-std::string gap_line(const char* topic, std::uint32_t missing, std::uint32_t before_seq, double rx_s);
+std::string gap_line(const char* topic, std::uint32_t missing, std::uint32_t before_seq,
+                     double rx_s);
 
 }  // namespace vigil::monitor

@@ -59,7 +59,8 @@ std::vector<std::vector<double>> rows_of(const Spec& g, int owner) {
   std::vector<std::vector<double>> out;
   for (int r = 0; r < g.num_rows; ++r) {
     const auto& c = g.rows[r];
-    if (c.owner == owner) out.push_back({double(c.kind), double(c.owner), double(c.other), c.bound});
+    if (c.owner == owner)
+      out.push_back({double(c.kind), double(c.owner), double(c.other), c.bound});
   }
   return out;
 }
@@ -90,7 +91,8 @@ void expect_same_game(const Spec& a, const Spec& b) {
     EXPECT_STREQ(a.names[i], b.names[i]);
     EXPECT_EQ(a.lanes[i].count, b.lanes[i].count);
     EXPECT_EQ(a.lanes[i].half_width_m, b.lanes[i].half_width_m);
-    for (int k = 0; k < a.lanes[i].count; ++k) EXPECT_TRUE(a.lanes[i].points[k] == b.lanes[i].points[k]);
+    for (int k = 0; k < a.lanes[i].count; ++k)
+      EXPECT_TRUE(a.lanes[i].points[k] == b.lanes[i].points[k]);
     EXPECT_EQ(a.window[i].begin, b.window[i].begin);
     EXPECT_EQ(a.window[i].end, b.window[i].end);
     EXPECT_EQ(terms_of(a, i), terms_of(b, i));
@@ -103,8 +105,8 @@ TEST(ScenarioFile, CheckedInFilesAreTheDumpOfTheHeaders) {
     SCOPED_TRACE(game);
     const std::string path = std::string(VIGIL_SCENARIOS_DIR) + "/" + game + ".json";
     EXPECT_EQ(slurp(path), dump_text(game))
-        << path << " drifted from the header: vigil-solve --dump-scenario " << game
-        << " --out " << path;
+        << path << " drifted from the header: vigil-solve --dump-scenario " << game << " --out "
+        << path;
   }
 }
 
@@ -114,7 +116,8 @@ TEST(ScenarioFile, OncomingDumpLoadsBackAsTheBuiltInGame) {
   ASSERT_EQ(tools::read_scenario_file(std::string(VIGIL_SCENARIOS_DIR) + "/oncoming.json", s), "");
   Spec loaded;
   ASSERT_EQ(tools::to_game_spec(s, s.t_adv_s, loaded), "");
-  expect_same_game(loaded, planner::scenario::oncoming<double, 150>(planner::steps_before(2.5, 0.1)));
+  expect_same_game(loaded,
+                   planner::scenario::oncoming<double, 150>(planner::steps_before(2.5, 0.1)));
   EXPECT_EQ(loaded.window[1].end, 25);
 }
 
@@ -217,48 +220,58 @@ TEST(ScenarioFile, NegativeWeights) {
 TEST(ScenarioFile, IndicesOutOfRange) {
   json doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["other"] = 2;
-  EXPECT_EQ(error_of(doc),
-            "players[1].terms[2].other: player 2 out of range (the oncoming game has players 0..1)");
+  EXPECT_EQ(
+      error_of(doc),
+      "players[1].terms[2].other: player 2 out of range (the oncoming game has players 0..1)");
   doc["players"][1]["terms"][2]["other"] = 1;
   EXPECT_EQ(error_of(doc), "players[1].terms[2].other: must be another player than its owner (1)");
   doc = dump_json("oncoming");
   doc["players"][0]["constraints"][0]["other"] = -1;
-  EXPECT_EQ(error_of(doc), "players[0].constraints[0].other: player -1 out of range (the oncoming "
-                           "game has players 0..1)");
+  EXPECT_EQ(error_of(doc),
+            "players[0].constraints[0].other: player -1 out of range (the oncoming "
+            "game has players 0..1)");
   doc = dump_json("intersection");
   doc["players"][2]["terms"][2]["state_index"] = 4;
-  EXPECT_EQ(error_of(doc), "players[2].terms[2].state_index: 4 out of range (a unicycle4 state has "
-                           "indices 0..3: p_x m, p_y m, theta rad, v m/s)");
+  EXPECT_EQ(error_of(doc),
+            "players[2].terms[2].state_index: 4 out of range (a unicycle4 state has "
+            "indices 0..3: p_x m, p_y m, theta rad, v m/s)");
 }
 
 TEST(ScenarioFile, MoreThanTheCompiledCapacity) {
   json doc = dump_json("oncoming");  // terms 2 + 4 of 16, rows 6 + 5 of 12
-  for (int t = 0; t < 14; ++t) doc["players"][0]["terms"].push_back({{"kind", "lane_centre"}, {"weight", 1.0}});
-  EXPECT_EQ(error_of(doc), "players[1].terms[0]: one cost term too many: the compiled oncoming game "
-                           "holds 16 over all players");
+  for (int t = 0; t < 14; ++t)
+    doc["players"][0]["terms"].push_back({{"kind", "lane_centre"}, {"weight", 1.0}});
+  EXPECT_EQ(error_of(doc),
+            "players[1].terms[0]: one cost term too many: the compiled oncoming game "
+            "holds 16 over all players");
   doc = dump_json("oncoming");
   doc["players"][1]["constraints"].push_back({{"kind", "speed_max"}, {"bound", 9.0}});
   EXPECT_EQ(error_of(doc), "");
   doc["players"][1]["constraints"].push_back({{"kind", "speed_max"}, {"bound", 8.0}});
-  EXPECT_EQ(error_of(doc), "players[1].constraints[6]: one constraint too many: the compiled "
-                           "oncoming game holds 12 over all players");
+  EXPECT_EQ(error_of(doc),
+            "players[1].constraints[6]: one constraint too many: the compiled "
+            "oncoming game holds 12 over all players");
   doc = dump_json("oncoming");
   json pts = json::array();
   for (int k = 0; k < 9; ++k) pts.push_back({1.5, -1000.0 + 10.0 * k});
   doc["players"][0]["lane"]["points_m"] = pts;
-  EXPECT_EQ(error_of(doc), "players[0].lane.points_m: a lane needs 2..8 points (the compiled "
-                           "Polyline holds 8), got 9");
+  EXPECT_EQ(error_of(doc),
+            "players[0].lane.points_m: a lane needs 2..8 points (the compiled "
+            "Polyline holds 8), got 9");
 }
 
 TEST(ScenarioFile, BadLanes) {
   json doc = dump_json("oncoming");
   doc["players"][0]["lane"]["points_m"] = {{1.5, -1000.0}};
-  EXPECT_NE(error_of(doc).find("players[0].lane.points_m: a lane needs 2..8 points"), std::string::npos);
+  EXPECT_NE(error_of(doc).find("players[0].lane.points_m: a lane needs 2..8 points"),
+            std::string::npos);
   doc["players"][0]["lane"]["points_m"] = {{1.5, -1000.0}, {1.5, -1000.0}};
-  EXPECT_EQ(error_of(doc), "players[0].lane.points_m[1]: zero-length segment: the same point as "
-                           "players[0].lane.points_m[0]");
+  EXPECT_EQ(error_of(doc),
+            "players[0].lane.points_m[1]: zero-length segment: the same point as "
+            "players[0].lane.points_m[0]");
   doc["players"][0]["lane"]["points_m"] = {{1.5, -1000.0}, {1.5}};
-  EXPECT_EQ(error_of(doc), "players[0].lane.points_m[1]: expected a point [x m, y m], got an array");
+  EXPECT_EQ(error_of(doc),
+            "players[0].lane.points_m[1]: expected a point [x m, y m], got an array");
   doc = dump_json("oncoming");
   doc["players"][0]["lane"]["half_width_m"] = 0;
   EXPECT_EQ(error_of(doc), "players[0].lane.half_width_m: must be > 0, got 0");
@@ -267,27 +280,32 @@ TEST(ScenarioFile, BadLanes) {
 TEST(ScenarioFile, WrongStateLength) {
   json doc = dump_json("intersection");
   doc["players"][2]["x0"] = {-11.0, 16.0, 1.57, 2.1, 0.0, 0.0};
-  EXPECT_EQ(error_of(doc), "players[2].x0: a unicycle4 state has 4 entries (p_x m, p_y m, theta "
-                           "rad, v m/s), got 6");
+  EXPECT_EQ(error_of(doc),
+            "players[2].x0: a unicycle4 state has 4 entries (p_x m, p_y m, theta "
+            "rad, v m/s), got 6");
   doc = dump_json("oncoming");
   doc["players"][0]["input_weights"] = {50.0};
-  EXPECT_EQ(error_of(doc), "players[0].input_weights: a bicycle6 control has 2 entries (omega "
-                           "rad/s, j m/s^3), got 1");
+  EXPECT_EQ(error_of(doc),
+            "players[0].input_weights: a bicycle6 control has 2 entries (omega "
+            "rad/s, j m/s^3), got 1");
 }
 
 TEST(ScenarioFile, UnknownEnumValuesListTheAllowedOnes) {
   json doc = dump_json("oncoming");
   doc["players"][0]["terms"][1]["kind"] = "sped";
-  EXPECT_EQ(error_of(doc), "players[0].terms[1].kind: unknown value \"sped\" (allowed: "
-                           "lane_centre, speed, state_ref, proximity, adversarial)");
+  EXPECT_EQ(error_of(doc),
+            "players[0].terms[1].kind: unknown value \"sped\" (allowed: "
+            "lane_centre, speed, state_ref, proximity, adversarial)");
   doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["phase"] = "sometimes";
-  EXPECT_EQ(error_of(doc), "players[1].terms[2].phase: unknown value \"sometimes\" (allowed: "
-                           "always, adversarial, cooperative)");
+  EXPECT_EQ(error_of(doc),
+            "players[1].terms[2].phase: unknown value \"sometimes\" (allowed: "
+            "always, adversarial, cooperative)");
   doc = dump_json("oncoming");
   doc["players"][0]["constraints"][3]["kind"] = "speed_limit";
-  EXPECT_EQ(error_of(doc), "players[0].constraints[3].kind: unknown value \"speed_limit\" (allowed: "
-                           "proximity, lane, speed_min, speed_max, steer_min, steer_max)");
+  EXPECT_EQ(error_of(doc),
+            "players[0].constraints[3].kind: unknown value \"speed_limit\" (allowed: "
+            "proximity, lane, speed_min, speed_max, steer_min, steer_max)");
   doc = dump_json("oncoming");
   doc["window_anchor"] = "world";
   EXPECT_EQ(error_of(doc), "window_anchor: unknown value \"world\" (allowed: relative, absolute)");
@@ -296,29 +314,33 @@ TEST(ScenarioFile, UnknownEnumValuesListTheAllowedOnes) {
 TEST(ScenarioFile, GameShapeMismatch) {
   json doc = dump_json("oncoming");
   doc["game"] = "intersection";
-  EXPECT_EQ(error_of(doc), "players: the intersection game has 3 players (bicycle6, bicycle6, "
-                           "unicycle4), the file lists 2");
-  doc["game"] = "merge";
   EXPECT_EQ(error_of(doc),
-            "game: unknown game \"merge\" (compiled games: oncoming, intersection)");
+            "players: the intersection game has 3 players (bicycle6, bicycle6, "
+            "unicycle4), the file lists 2");
+  doc["game"] = "merge";
+  EXPECT_EQ(error_of(doc), "game: unknown game \"merge\" (compiled games: oncoming, intersection)");
   doc = dump_json("intersection");
   doc["players"][2]["model"] = "bicycle6";
-  EXPECT_EQ(error_of(doc), "players[2].model: the intersection game has a unicycle4 as player 2, "
-                           "not \"bicycle6\"");
+  EXPECT_EQ(error_of(doc),
+            "players[2].model: the intersection game has a unicycle4 as player 2, "
+            "not \"bicycle6\"");
   doc = dump_json("intersection");
   doc["players"][2]["wheelbase_m"] = 4.0;
-  EXPECT_EQ(error_of(doc), "players[2].wheelbase_m: only bicycle6 players have a wheelbase; this "
-                           "one is a unicycle4");
+  EXPECT_EQ(error_of(doc),
+            "players[2].wheelbase_m: only bicycle6 players have a wheelbase; this "
+            "one is a unicycle4");
   doc = dump_json("intersection");
   doc["players"][2]["constraints"].push_back({{"kind", "steer_max"}, {"bound", 0.6}});
-  EXPECT_EQ(error_of(doc), "players[2].constraints[3].kind: steer_max needs a steering angle; a "
-                           "unicycle4 has none");
+  EXPECT_EQ(error_of(doc),
+            "players[2].constraints[3].kind: steer_max needs a steering angle; a "
+            "unicycle4 has none");
   // A file of one game handed to a tool compiled for another.
   Scenario s;
   ASSERT_EQ(tools::parse_scenario(dump_text("intersection"), s), "");
   planner::scenario::OncomingSpec<double, 150> g;
-  EXPECT_EQ(tools::to_game_spec(s, 0.0, g), "the file's game \"intersection\" has 3 players; this "
-                                            "tool's compiled game has 2");
+  EXPECT_EQ(tools::to_game_spec(s, 0.0, g),
+            "the file's game \"intersection\" has 3 players; this "
+            "tool's compiled game has 2");
 }
 
 TEST(ScenarioFile, FieldsThatDoNotApplyToTheKind) {
@@ -350,8 +372,9 @@ TEST(ScenarioFile, FileNotFoundAndNotJson) {
 TEST(ScenarioFile, NamesMustBeUniqueMuJoCoNames) {
   json doc = dump_json("oncoming");
   doc["players"][0]["name"] = "my car";
-  EXPECT_EQ(error_of(doc), "players[0].name: \"my car\" must be letters, digits and _ (it names "
-                           "MuJoCo bodies)");
+  EXPECT_EQ(error_of(doc),
+            "players[0].name: \"my car\" must be letters, digits and _ (it names "
+            "MuJoCo bodies)");
   doc["players"][0]["name"] = "oncoming";
   EXPECT_EQ(error_of(doc), "players[1].name: \"oncoming\" is used twice");
 }

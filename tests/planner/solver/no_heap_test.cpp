@@ -33,9 +33,9 @@
 #include "support/counting_allocator.hpp"
 
 using vigil::test::AllocationCounts;
-using vigil::test::NoHeapRegion;
 using vigil::test::g_count;
 using vigil::test::g_sink;
+using vigil::test::NoHeapRegion;
 using Counters = AllocationCounts;
 
 namespace vigil::planner {
