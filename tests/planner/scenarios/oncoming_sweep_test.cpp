@@ -5,14 +5,15 @@
 // while still adversarial, and the lanes leave at most 4.0 - 1.0 = 3 m of
 // lateral gap, so the ego's proximity row cannot hold: "infeasible" is the
 // only honest answer, and the solver gives it (the violated row's penalty
-// reaches its cap). At 2.5 s the adversary, at v <= 10 m/s, cannot close
-// the 30 m gap before its window ends if the ego brakes, and afterwards its
-// own proximity cost makes it pass wide, so we believe a feasible
-// equilibrium exists (argued, not shown). The solver does not find one: as
-// the proximity penalty grows the LQ feedback gains grow (to ~1e4), the
-// iterate cycles between active sets, and the solve ends "infeasible"
-// (violation ~0.6 m). That point is kept as a disabled test that states the
-// required result.
+// reaches its cap). At 2.5 s the truth is undetermined: at its cap of
+// 10 m/s the adversary covers 25 m of the 30 m gap within its window, an
+// ego that brakes at once still rolls ~2 m, and while the adversary presses
+// in the lanes leave at most 3 m of lateral gap. Whether the equilibrium
+// adversary (its jerk costs 50) gets that close decides it. The solver ends
+// "infeasible" with a plan that is not drivable (the ego reverses: its
+// v >= 0 row broken by 0.49 m/s; proximity broken by 0.59 m; the
+// adversary out of its lane by 0.62 m). The disabled test states the result
+// that a feasible equilibrium would require.
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
