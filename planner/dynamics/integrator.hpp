@@ -113,7 +113,7 @@ template <typename Model>
 void integrate_substep(const Model& model, Integrator method, typename Model::Scalar h_s,
                        const typename Model::State& x, const typename Model::Control& u,
                        typename Model::State& x_next, typename Model::StateJacobian* A,
-                       typename Model::ControlJacobian* B) {
+                       typename Model::ControlJacobian* B, Rk4Partials<Model>* stages = nullptr) {
   using StateJacobian = typename Model::StateJacobian;
   const bool jac = A != nullptr && B != nullptr;
   if (method == Integrator::euler) {
@@ -126,21 +126,27 @@ void integrate_substep(const Model& model, Integrator method, typename Model::Sc
     }
     return;
   }
-  Rk4Partials<Model> p{};
-  rk4_substep(model, h_s, x, u, x_next, jac ? &p : nullptr);
-  if (jac) rk4_jacobian(model, h_s, p, *A, *B);
+  Rk4Partials<Model> local{};
+  Rk4Partials<Model>* const p = stages ? stages : jac ? &local : nullptr;
+  rk4_substep(model, h_s, x, u, x_next, p);
+  if (jac) rk4_jacobian(model, h_s, *p, *A, *B);
 }
 
-// The full step over dt_s in `disc.substeps` sub-steps.
+// The full step over dt_s in `disc.substeps` sub-steps. `stages` receives
+// the RK4 stages' partials when the step is one RK4 sub-step, the only case
+// in which they determine its linearisation (rk4_jacobian); otherwise it is
+// left alone.
 template <typename Model>
 void discrete_step(const Model& model, const Discretisation& disc, typename Model::Scalar dt_s,
                    const typename Model::State& x, const typename Model::Control& u,
                    typename Model::State& x_next, typename Model::StateJacobian* A = nullptr,
-                   typename Model::ControlJacobian* B = nullptr) {
+                   typename Model::ControlJacobian* B = nullptr,
+                   Rk4Partials<Model>* stages = nullptr) {
   using Scalar = typename Model::Scalar;
   const Scalar h_s = dt_s / Scalar(disc.substeps);
   if (disc.substeps == 1) {
-    integrate_substep(model, disc.integrator, h_s, x, u, x_next, A, B);
+    integrate_substep(model, disc.integrator, h_s, x, u, x_next, A, B,
+                      disc.integrator == Integrator::rk4 ? stages : nullptr);
     return;
   }
   const bool jac = A != nullptr && B != nullptr;

@@ -30,23 +30,15 @@ void joint_step(const Spec& spec, const typename Spec::P::State& x,
                 LinearModel<typename Spec::P>* lin,
                 typename Spec::P::StagePartials* stages = nullptr) {
   using P = typename Spec::P;
-  const bool record = stages != nullptr && records_stages(spec);
   static_for<P::N>([&](auto I) {
     constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
     using M = typename P::template Model<i>;
     const typename M::State xi = x.template segment<M::kStates>(oi);
     const typename M::Control ui = u.template segment<M::kControls>(ci);
     typename M::State xn;
-    if (record) {
-      auto& p = std::get<i>(*stages);
-      rk4_substep(std::get<i>(spec.models), spec.dt_s, xi, ui, xn, &p);
-      if (lin)
-        rk4_jacobian(std::get<i>(spec.models), spec.dt_s, p, std::get<i>(lin->A),
-                     std::get<i>(lin->B));
-    } else {
-      discrete_step(std::get<i>(spec.models), spec.discretisation, spec.dt_s, xi, ui, xn,
-                    lin ? &std::get<i>(lin->A) : nullptr, lin ? &std::get<i>(lin->B) : nullptr);
-    }
+    discrete_step(std::get<i>(spec.models), spec.discretisation, spec.dt_s, xi, ui, xn,
+                  lin ? &std::get<i>(lin->A) : nullptr, lin ? &std::get<i>(lin->B) : nullptr,
+                  stages ? &std::get<i>(*stages) : nullptr);
     x_next.template segment<M::kStates>(oi) = xn;
   });
 }
