@@ -85,6 +85,16 @@ struct Bicycle6 {
     fu(5, 1) = Scalar(1);
     return fu;
   }
+
+  // u = -G x brings the actuator states to rest: phi and a decay at
+  // rate_per_s (1/s), so the car straightens its wheels and holds its speed.
+  using Gain = Eigen::Matrix<Scalar, kControls, kStates>;
+  static Gain settling_gain(Scalar rate_per_s) {
+    Gain G = Gain::Zero();
+    G(0, 4) = rate_per_s;
+    G(1, 5) = rate_per_s;
+    return G;
+  }
 };
 
 }  // namespace vigil::planner

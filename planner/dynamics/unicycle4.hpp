@@ -70,6 +70,11 @@ struct Unicycle4 {
     fu(3, 1) = Scalar(1);
     return fu;
   }
+
+  // Its inputs are the turn rate and acceleration themselves: with u = 0 it
+  // already keeps its heading and speed, so nothing needs settling.
+  using Gain = Eigen::Matrix<Scalar, kControls, kStates>;
+  static Gain settling_gain(Scalar) { return Gain::Zero(); }
 };
 
 }  // namespace vigil::planner

@@ -31,13 +31,23 @@ class IlqSolver {
   using Stats = SolveStats<Scalar, P::N, MaxMerit>;
   static constexpr int K = P::K, N = P::N;
 
-  // Cold start: zero controls (everyone coasts) and zero multipliers.
+  // Cold start: zero multipliers, and every player settles (u = -G x with
+  // each model's settling_gain: wheels straightened, speed held), the
+  // operating point nearest "nobody does anything" from a moving state.
   template <typename Deadline = NoDeadline>
   static const Stats& solve(const Spec& spec, WS& ws, const Options& opt,
                             Deadline&& deadline = {}) {
+    ws.gain[0].setZero();
+    static_for<N>([&](auto I) {
+      constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+      using M = typename P::template Model<i>;
+      ws.gain[0].template block<M::kControls, M::kStates>(ci, oi) =
+          M::settling_gain(opt.settle_rate_per_s);
+    });
+    for (int k = 0; k <= K; ++k) ws.solution.x[k].setZero();
     for (int k = 0; k < K; ++k) {
       ws.solution.u[k].setZero();
-      ws.gain[k].setZero();
+      ws.gain[k] = ws.gain[0];
     }
     for (auto& row : ws.lambda) row.fill(Scalar(0));
     reset_penalties(spec, ws, opt);

@@ -24,6 +24,11 @@ struct SolverOptions {
   // A row's mu grows only when its violation did not shrink by this factor.
   Scalar violation_shrink = Scalar(0.25);
   Scalar divergence_bound = Scalar(1e6);  // |x| beyond this counts as diverged
+  // Cold start: every player's actuator states (a car's steering angle and
+  // acceleration) decay at this rate (1/s) instead of being held, so a start
+  // with the wheels turned does not roll out as a circle for the whole
+  // horizon. 0 holds them (pure coasting).
+  Scalar settle_rate_per_s = Scalar(2);
 };
 
 }  // namespace vigil::planner

@@ -15,6 +15,9 @@ if(VIGIL_LONG_TESTS)
   # Same input, bit-identical output (cold, warm, reused workspace).
   vigil_test(vigil-test-determinism solver determinism_test.cpp)
 
+  # The cold start settles every player; cold solves from a moving state.
+  vigil_test(vigil-test-cold-start solver cold_start_test.cpp)
+
   # 200 receding-horizon re-solves with warm starts (math.md §7).
   vigil_test(vigil-test-receding-horizon solver receding_horizon_test.cpp)
 endif()

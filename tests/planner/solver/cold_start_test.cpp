@@ -1,0 +1,97 @@
+// The cold start's operating point (IlqSolver::solve): every player settles
+// (wheels straightened and acceleration to zero at settle_rate_per_s, speed
+// held) instead of coasting with its actuator states frozen. A start with
+// the wheels turned then rolls out as a lane-long drift, not as a circle for
+// the whole horizon, and cold solves from states along a moving plan (what a
+// receding horizon restarts from after a failed solve) converge.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/intersection.hpp"
+#include "planner/scenarios/oncoming.hpp"
+#include "planner/solver/ilq_solver.hpp"
+#include "solver_checks.hpp"
+
+namespace vigil::planner {
+namespace {
+
+using Oncoming = scenario::OncomingSpec<double, 150>;
+using Intersection = scenario::IntersectionSpec<double, 150>;
+
+// With no iterations allowed, a cold solve hands back its operating point.
+template <typename Spec>
+const Trajectory<typename Spec::P>& operating_point(const Spec& spec,
+                                                    typename IlqSolver<Spec>::WS& ws,
+                                                    double settle_rate_per_s) {
+  SolverOptions<double> opt;
+  opt.max_iterations = 0;
+  opt.settle_rate_per_s = settle_rate_per_s;
+  IlqSolver<Spec>::solve(spec, ws, opt);
+  EXPECT_TRUE(ws.has_solution);
+  EXPECT_EQ(ws.stats.iterations, 0);
+  return ws.solution;
+}
+
+TEST(ColdStart, EveryCarStraightensItsWheelsAndHoldsItsSpeed) {
+  static IlqSolver<Oncoming>::WS ws;
+  Oncoming spec = scenario::oncoming<double, 150>(0);
+  spec.x0(4) = 0.3;  // ego steering angle, rad
+  spec.x0(5) = 1.0;  // ego acceleration, m/s^2
+  const double v0 = spec.x0(3);
+  const int K = Oncoming::P::K;
+
+  const auto& settled = operating_point(spec, ws, 2.0);
+  EXPECT_LT(std::abs(settled.x[K](4)), 1e-9);
+  EXPECT_LT(std::abs(settled.x[K](5)), 1e-9);
+  // The control is held over each 0.1 s step: a_k+1 = 0.8 a_k and
+  // v_k+1 - v_k = (dt - dt^2) a_k = 0.09 a_k, so v -> v0 + 0.09 / 0.2 m/s.
+  EXPECT_NEAR(settled.x[K](3), v0 + 0.45, 1e-9);
+  // Settling is a feedback on the state, so the controls are its outputs.
+  EXPECT_NEAR(settled.u[0](0), -0.6, 1e-12);  // omega = -2 phi
+  EXPECT_NEAR(settled.u[0](1), -2.0, 1e-12);  // j = -2 a
+
+  // Rate 0 is the old coasting start: phi held, so the ego turns circles
+  // (a 4 m wheelbase at 0.3 rad: radius ~13 m, inside 150 steps).
+  const auto& coasting = operating_point(spec, ws, 0.0);
+  EXPECT_DOUBLE_EQ(coasting.x[K](4), 0.3);
+  EXPECT_DOUBLE_EQ(coasting.x[K](5), 1.0);
+}
+
+TEST(ColdStart, SettlingChangesNothingFromRest) {
+  // The scenarios start with phi = a = 0: the settling start is the coasting
+  // start, bit for bit, and so is the solve.
+  static IlqSolver<Oncoming>::WS a, b;
+  const Oncoming spec = scenario::oncoming<double, 150>(0);
+  SolverOptions<double> coast;
+  coast.settle_rate_per_s = 0.0;
+  const auto& sa = IlqSolver<Oncoming>::solve(spec, a, SolverOptions<double>{});
+  const auto& sb = IlqSolver<Oncoming>::solve(spec, b, coast);
+  EXPECT_EQ(sa.iterations, sb.iterations);
+  for (int k = 0; k <= Oncoming::P::K; ++k)
+    EXPECT_TRUE(a.solution.x[k] == b.solution.x[k]) << "step " << k;
+}
+
+TEST(ColdStart, ConvergesFromStatesAlongItsOwnPlan) {
+  // Intersection, T_adv = 1 s: cold solves from the converged plan's x_k,
+  // k = 1..10, where every car is steering and accelerating. Coasting
+  // converged from 1 of the 10 (the ego's frozen steering angle made the
+  // first rollout a circle); settling converges from 8.
+  static IlqSolver<Intersection>::WS plan, ws;
+  const Intersection spec = scenario::intersection<double, 150>(10);
+  const SolverOptions<double> opt;
+  ASSERT_EQ(IlqSolver<Intersection>::solve(spec, plan, opt).status, SolveStatus::converged);
+  int converged = 0;
+  for (int k = 1; k <= 10; ++k) {
+    Intersection from = spec;
+    from.x0 = plan.solution.x[k];
+    const auto& st = IlqSolver<Intersection>::solve(from, ws, opt);
+    EXPECT_TRUE(test::solution_is_finite(ws)) << "k = " << k;
+    converged += st.status == SolveStatus::converged;
+  }
+  EXPECT_GE(converged, 7);
+}
+
+}  // namespace
+}  // namespace vigil::planner
