@@ -202,6 +202,7 @@ class PlannerLoop {
     const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
                           : Solver::solve(spec_, ws_, opt_, deadline);
     const hal::Micros solve_us = stopwatch().now_us() - t0;
+    if (st.warm_dropped) ++counters_.cold_restarts;  // the solver found the warm start unusable
     record_solve(counters_, solve_us);
     last_solve_us_ = clamp_us(solve_us);
     last_status_ = st.status;

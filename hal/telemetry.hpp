@@ -46,7 +46,8 @@ struct LoopCounters {
   std::uint32_t command_ticks = 0;
   std::uint32_t command_late = 0;  // command ticks served more than one command period late
   std::uint32_t command_late_us_max = 0;
-  std::uint32_t cold_restarts = 0;       // solves started cold after an unconverged warm one
+  std::uint32_t cold_restarts = 0;       // solves started cold: after an unconverged warm one, or
+                                         // the warm strategy not followable from x_0 (warm_dropped)
   std::uint32_t commands_saturated = 0;  // command inputs clipped to the actuator limits
   std::uint32_t telemetry_drops = 0;     // frames the sink refused
   std::uint32_t mode_transitions = 0;

@@ -37,26 +37,15 @@ class IlqSolver {
   template <typename Deadline = NoDeadline>
   static const Stats& solve(const Spec& spec, WS& ws, const Options& opt,
                             Deadline&& deadline = {}) {
-    ws.gain[0].setZero();
-    static_for<N>([&](auto I) {
-      constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
-      using M = typename P::template Model<i>;
-      ws.gain[0].template block<M::kControls, M::kStates>(ci, oi) =
-          M::settling_gain(opt.settle_rate_per_s);
-    });
-    for (int k = 0; k <= K; ++k) ws.solution.x[k].setZero();
-    for (int k = 0; k < K; ++k) {
-      ws.solution.u[k].setZero();
-      ws.gain[k] = ws.gain[0];
-    }
-    for (auto& row : ws.lambda) row.fill(Scalar(0));
-    reset_penalties(spec, ws, opt);
+    cold_start(ws, opt);
     return run(spec, ws, opt, deadline, false);
   }
 
   // Warm start from the solution already in ws, shifted by shift_steps
   // (shift_solution) or not: the previous strategy is rolled out from the
-  // new x_0, and multipliers and penalties carry over.
+  // new x_0, and multipliers and penalties carry over. A strategy that
+  // cannot be followed from there (its rollout leaves the trust region
+  // around the plan) is dropped for a cold start (stats.warm_dropped).
   template <typename Deadline = NoDeadline>
   static const Stats& resolve(const Spec& spec, WS& ws, const Options& opt,
                               Deadline&& deadline = {}) {
@@ -75,6 +64,23 @@ class IlqSolver {
   }
 
  private:
+  // The settling strategy about a zero plan, zero multipliers.
+  static void cold_start(WS& ws, const Options& opt) {
+    ws.gain[0].setZero();
+    static_for<N>([&](auto I) {
+      constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+      using M = typename P::template Model<i>;
+      ws.gain[0].template block<M::kControls, M::kStates>(ci, oi) =
+          M::settling_gain(opt.settle_rate_per_s);
+    });
+    for (int k = 0; k <= K; ++k) ws.solution.x[k].setZero();
+    for (int k = 0; k < K; ++k) {
+      ws.solution.u[k].setZero();
+      ws.gain[k] = ws.gain[0];
+    }
+    for (auto& row : ws.lambda) row.fill(Scalar(0));
+  }
+
   // x_k from x_0 under u_k = ref.u_k - P_k (x_k - ref.x_k) - eta alpha_k,
   // into ws.candidate, keeping its stages (ws.stages) for the sweep if it is
   // accepted (accept_candidate). False when the rollout leaves the finite,
@@ -154,6 +160,12 @@ class IlqSolver {
     }
   }
 
+  // The worst violation a step from `violation` may reach (step_violation_slack).
+  static Scalar violation_ceiling(const Options& opt, Scalar violation) {
+    if (!(opt.step_violation_slack > Scalar(0))) return std::numeric_limits<Scalar>::infinity();
+    return std::max(violation + opt.step_violation_slack, opt.step_violation_factor * violation);
+  }
+
   // stalled: no step inside the trust region even with damping; the iterate
   // is finite but this linearisation cannot improve it.
   enum class Inner { converged, stalled, budget, deadline, diverged };
@@ -170,11 +182,20 @@ class IlqSolver {
   // destabilise the rollout (stiff penalties make them large), so R_ii is
   // damped (Levenberg-Marquardt), which shrinks the gains, and the LQ step is
   // recomputed at the same point. Full steps relax the damping again.
+  //
+  // A step must also not break the constraints much more than the iterate
+  // does (violation_ceiling). Right after a multiplier update the stiff
+  // rows' new pull can throw the whole trajectory across the others' bounds
+  // (oncoming, T_adv = 1 s: a proximity row at mu = 1e4 sent the ego's
+  // steering 0.8 rad past its stop within the 5 m trust region), and the
+  // iteration never came back from there.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
                            Scalar& merit0, Scalar tol_x, bool polishing) {
     Stats& st = ws.stats;
+    using Rows = std::array<Scalar, Spec::kMaxRows>;
     Scalar eta_cap = Scalar(1), last_change = Scalar(0);
+    Scalar violation = max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max;
     for (int it = 0; it < opt.max_inner_iterations; ++it) {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
       if (deadline.expired()) return Inner::deadline;
@@ -184,7 +205,8 @@ class IlqSolver {
       if (merit0 <= opt.tol_merit) return Inner::converged;
 
       bool accepted = false;
-      Scalar eta = Scalar(1), change = Scalar(0);
+      Scalar eta = Scalar(1), change = Scalar(0), candidate_violation = Scalar(0);
+      const Scalar ceiling = violation_ceiling(opt, violation);
       for (int attempt = 0; attempt <= opt.max_damping_increases && !accepted; ++attempt) {
         if (attempt > 0) {
           if (deadline.expired()) return Inner::deadline;
@@ -200,7 +222,10 @@ class IlqSolver {
           if (deadline.expired()) return Inner::deadline;
           if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound)) continue;
           change = max_change(ws.candidate, ws.solution);
-          if (change <= opt.trust_radius) {
+          if (change > opt.trust_radius) continue;
+          candidate_violation =
+              max_violation(spec, ws.candidate, 1, static_cast<Rows*>(nullptr)).max;
+          if (candidate_violation <= ceiling) {
             accepted = true;
             break;
           }
@@ -218,6 +243,7 @@ class IlqSolver {
       if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
       if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
       accept_candidate(ws);
+      violation = candidate_violation;
       const Sweep next = sweep_solution(spec, ws);
       if (!next.finite) return Inner::diverged;
       merit0 = next.merit;
@@ -238,10 +264,20 @@ class IlqSolver {
       ws.has_solution = false;
       return st;
     }
-    // Operating point: the given strategy (zero for a cold start) from x_0.
+    // Operating point: the given strategy (the settling one for a cold
+    // start) from x_0. The stiff gains of a plan solved near its penalty cap
+    // can turn a small move of x_0 into a rollout that leaves for hundreds of
+    // metres (oncoming, T_adv = 2.5 s in SIL: a violation of 1,091 m, then
+    // no step inside the trust region); such a strategy is no warm start.
     for (int k = 0; k < K; ++k) ws.alpha[k].setZero();
-    ws.candidate.x[0] = spec.x0;
-    if (!rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound)) {
+    bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound);
+    if (warm && (!rolled || max_change(ws.candidate, ws.solution) > opt.trust_radius)) {
+      st.warm_dropped = true;
+      warm = false;
+      cold_start(ws, opt);
+      rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound);
+    }
+    if (!rolled) {
       st.status = SolveStatus::diverged;
       ws.has_solution = false;
       return st;

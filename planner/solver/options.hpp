@@ -13,6 +13,10 @@ struct SolverOptions {
   Scalar damping_min = Scalar(1);  // first damping added to R_ii
   Scalar damping_growth = Scalar(10);
   Scalar trust_radius = Scalar(5);  // max change of any state coordinate per step (m, rad, m/s)
+  // A step may raise the worst constraint violation to at most
+  // max(violation + slack, factor * violation) (m, m/s, rad); 0 turns it off.
+  Scalar step_violation_slack = Scalar(0.2);
+  Scalar step_violation_factor = Scalar(2);
   Scalar tol_x = Scalar(1e-3);  // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
   Scalar tol_x_loose = Scalar(5e-2);     // inner tolerance while constraints are far from met
   Scalar tol_merit = Scalar(1e-10);      // or: squared first-order residual below this

@@ -18,6 +18,7 @@ struct SolveStats {
   int damping_increases = 0;  // Levenberg-Marquardt increases of the control Hessians
   int regularised_steps = 0;  // LQ steps whose S needed a diagonal shift
   bool warm_started = false;
+  bool warm_dropped = false;  // the warm strategy's rollout left the trust region: solved cold
   Scalar max_violation = Scalar(0);  // max over rows and steps 1..K of c (<= 0 feasible)
   int worst_row = -1;
   int worst_step = -1;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "planner/solver/game_spec.hpp"
+#include "planner/solver/step_models.hpp"
 #include "planner/solver/workspace.hpp"
 
 namespace vigil::planner {
@@ -21,7 +22,9 @@ void shift_windows(Spec& spec, int shift_steps) {
 
 // x_k <- x_{k+s}, u_k <- u_{k+s}, P_k <- P_{k+s}, lambda_k <- lambda_{k+s}.
 // The s steps past the old horizon coast open-loop (zero input, zero gain):
-// the old plan says nothing about them.
+// the old plan says nothing about them. Their states are that coasting, so
+// the plan is one the dynamics can follow (the warm start's rollout is
+// compared with it).
 template <typename Spec, typename WS>
 void shift_solution(Spec& spec, WS& ws, int shift_steps) {
   using Scalar = typename Spec::Scalar;
@@ -35,6 +38,8 @@ void shift_solution(Spec& spec, WS& ws, int shift_steps) {
     } else {
       ws.solution.u[k].setZero();
       ws.gain[k].setZero();
+      joint_step(spec, ws.solution.x[k], ws.solution.u[k], ws.solution.x[k + 1],
+                 static_cast<LinearModel<typename Spec::P>*>(nullptr));
     }
   }
   for (int k = 0; k <= K; ++k) {

@@ -10,10 +10,11 @@
 // ego that brakes at once still rolls ~2 m, and while the adversary presses
 // in the lanes leave at most 3 m of lateral gap. Whether the equilibrium
 // adversary (its jerk costs 50) gets that close decides it. The solver ends
-// "infeasible" with a plan that is not drivable (the ego reverses: its
-// v >= 0 row broken by 0.49 m/s; proximity broken by 0.59 m; the
-// adversary out of its lane by 0.62 m). The disabled test states the result
-// that a feasible equilibrium would require.
+// "infeasible": proximity broken by 1.22 m, the imagined adversary over its
+// 10 m/s cap by 1.27 m/s, every one of the ego's own rows met (it slows to
+// 2.5 m/s in its lane), so the least-violating plan is one the ego can
+// drive. The disabled test states the result that a feasible equilibrium
+// would require.
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
@@ -41,6 +42,25 @@ TEST(OncomingSweep, TAdv0ConvergesAndPassesFiveMetresClear) {
 TEST(OncomingSweep, DISABLED_TAdv2p5ConvergesFeasible) {
   static Solver::WS ws;
   vigil::test::expect_status(solve_at(2.5, ws), SolveStatus::converged);
+}
+
+// The rows the firmware holds the ego to (conduct_is_sane): its lane, speed
+// range and steering range.
+TEST(OncomingSweep, TAdv2p5KeepsTheEgosOwnRows) {
+  static Solver::WS ws;
+  static Spec spec;
+  spec = scenario::oncoming<double, 150>(steps_before(2.5, 0.1));
+  const SolverOptions<double> opt;
+  const auto& st = Solver::solve(spec, ws, opt);
+  EXPECT_NE(st.status, SolveStatus::converged);
+  vigil::test::expect_finite<Spec>(ws);
+  for (int r = 0; r < spec.num_rows; ++r) {
+    const auto& row = spec.rows[r];
+    if (row.owner != 0 || row.kind == RowKind::proximity) continue;
+    for (int k = 1; k <= Spec::P::K; ++k)
+      ASSERT_LE(constraint_value(spec, row, ws.solution.x[k]).value, opt.tol_constraint)
+          << "row " << r << " step " << k;
+  }
 }
 
 TEST(OncomingSweep, TAdv5IsInfeasible) {
