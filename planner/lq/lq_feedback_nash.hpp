@@ -76,7 +76,10 @@ LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const Quadratic
 
   // zeta_i = F'(zeta_i' + Z_i' beta) + l_i + P_i'(R_ii alpha_i - r_i)
   // Z_i    = F' Z_i' F + Q_i + P_i' R_ii P_i
-  static_for<N>([&](auto I) {
+  // One call per player, never inlined: inlined, its ~3 KiB frame (the
+  // M7's largest) would stack on the next player's (13.6 KiB measured
+  // instead of 10.4 KiB).
+  static_for<N>([&](auto I) __attribute__((noinline)) {
     constexpr int i = I, ci = P::control_offset[i], mi = P::control_dim[i];
     const auto Pi = gain.template middleRows<mi>(ci);
     const auto Ri = quad.R.template segment<mi>(ci);
