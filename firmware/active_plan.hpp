@@ -1,6 +1,6 @@
 #pragma once
-// The strategy being executed: a copy of one solve's operating point, gains
-// and multipliers, anchored at the time of its x_0. The solver's workspace
+// The strategy being executed: a copy of one solve's operating point, gains,
+// multipliers and penalties, anchored at the time of its x_0. The solver's workspace
 // is rewritten by every solve; this copy is what commands are computed from
 // until the next usable plan is released.
 #include <array>
@@ -20,7 +20,8 @@ struct ActivePlan {
   planner::Trajectory<P> traj;
   std::array<planner::Gain<P>, K> gain;
   std::array<std::array<Scalar, Spec::kMaxRows>, K + 1> lambda;
-  hal::Micros t0_us = 0;  // when x_0 was measured
+  std::array<Scalar, Spec::kMaxRows> mu;  // the penalties lambda was reached with
+  hal::Micros t0_us = 0;                  // when x_0 was measured
   bool valid = false;
   bool infeasible = false;  // executed, but flagged: constraints were not met
   Scalar max_violation = Scalar(0);
@@ -30,6 +31,7 @@ struct ActivePlan {
     traj = ws.solution;
     gain = ws.gain;
     lambda = ws.lambda;
+    mu = ws.mu;
     t0_us = t0;
     valid = true;
     infeasible = flagged;
@@ -37,12 +39,14 @@ struct ActivePlan {
   }
 
   // Puts this plan back into a workspace whose last solve was unusable, so
-  // the next solve warm-starts from what is being executed.
+  // the next solve warm-starts from what is being executed, with the
+  // penalties that went with it rather than those the failed solve grew.
   template <typename WS>
   void restore(WS& ws) const {
     ws.solution = traj;
     ws.gain = gain;
     ws.lambda = lambda;
+    ws.mu = mu;
     ws.has_solution = true;
   }
 
