@@ -1,6 +1,7 @@
 // A writer thread that falls behind (held here) fills the ring: the loop's
 // publishes are refused, counted in its next status, and cost it nothing;
 // once the writer runs again the subscriber sees the gap and the count.
+// Timing is read inside the cycles themselves, so it holds under ctest -j2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,27 +10,58 @@
 
 #include "dds_rig.hpp"
 #include "firmware/loop_rig.hpp"
-#include "hal/null_telemetry.hpp"
 
 namespace vigil::test {
 namespace {
 
 using Rig = LoopRig<>;
 using Ring = hal::dds::DdsTelemetry;
+using SteadyClock = std::chrono::steady_clock;
 
 hal::dds::DdsTelemetry g_link;
 
-// Wall time of each of n cycles (µs): the fake clock makes the loop run as
-// fast as it computes, so these are its work, telemetry included.
-std::vector<double> timed_cycles(Rig& rig, int n) {
-  std::vector<double> us;
-  for (int c = 0; c < n; ++c) {
-    const auto t0 = std::chrono::steady_clock::now();
-    rig.cycles(1);
-    us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+// Forwards to the link and adds up the wall time spent inside its calls, so
+// a cycle's telemetry cost is measured in that same cycle: a ratio of two
+// runs taken at different moments moved with the machine's load (ctest -j2
+// put another suite beside one of them).
+class TimedSink final : public hal::TelemetrySink {
+ public:
+  explicit TimedSink(hal::TelemetrySink& inner) : inner_(inner) {}
+  bool publish(const hal::StatusFrame& f) override { return timed(f); }
+  bool publish(const hal::EventFrame& f) override { return timed(f); }
+  bool publish(const hal::TrajectoryFrame& f) override { return timed(f); }
+  bool publish(const hal::StatesFrame& f) override { return timed(f); }
+  bool link_up() const override { return inner_.link_up(); }
+  double spent_us = 0;
+
+ private:
+  template <typename Frame>
+  bool timed(const Frame& f) {
+    const auto t0 = SteadyClock::now();
+    const bool ok = inner_.publish(f);
+    spent_us += std::chrono::duration<double, std::micro>(SteadyClock::now() - t0).count();
+    return ok;
   }
-  return us;
+  hal::TelemetrySink& inner_;
+};
+
+struct CycleTimes {
+  std::vector<double> cycle_us, sink_us;
+};
+
+// Wall time of each of n cycles and of its telemetry calls (µs): the fake
+// clock makes the loop run as fast as it computes.
+CycleTimes timed_cycles(Rig& rig, TimedSink& sink, int n) {
+  CycleTimes t;
+  for (int c = 0; c < n; ++c) {
+    sink.spent_us = 0;
+    const auto t0 = SteadyClock::now();
+    rig.cycles(1);
+    t.cycle_us.push_back(
+        std::chrono::duration<double, std::micro>(SteadyClock::now() - t0).count());
+    t.sink_us.push_back(sink.spent_us);
+  }
+  return t;
 }
 
 double median(std::vector<double> v) {
@@ -40,15 +72,6 @@ double median(std::vector<double> v) {
 TEST(TelemetryBurst, FullRingIsCountedNotBlocking) {
   const auto spec = planner::scenario::oncoming<double, 150>(0);
   constexpr int kTimed = 60;
-  // Reference: the same cycles into a sink that accepts everything.
-  Rig ref;
-  hal::NullTelemetry null;
-  firmware::Hal ref_hal{ref.clock, ref.states, ref.actuator, null, ref.watchdog};
-  ref.plant.reset(spec, ref.clock);
-  ASSERT_EQ(ref.loop().init(ref_hal, spec, {}), Rig::Loop::InitError::none);
-  ref.cycles(1);
-  const double off_us = median(timed_cycles(ref, kTimed));
-
   std::string error;
   hal::dds::TelemetrySubscriber sub;
   ASSERT_TRUE(sub.start(test_domain(), error)) << error;
@@ -56,13 +79,14 @@ TEST(TelemetryBurst, FullRingIsCountedNotBlocking) {
   ASSERT_TRUE(wait_matched(g_link, sub));
   g_link.hold(true);  // the writer thread takes nothing: the rings fill
   Rig rig;
-  firmware::Hal hal{rig.clock, rig.states, rig.actuator, g_link, rig.watchdog};
+  TimedSink sink(g_link);
+  firmware::Hal hal{rig.clock, rig.states, rig.actuator, sink, rig.watchdog};
   rig.plant.reset(spec, rig.clock);
   ASSERT_EQ(rig.loop().init(hal, spec, {}), Rig::Loop::InitError::none);
   const int filled = int(Ring::kStatusRing) + 10;  // cycles that overfill the status ring
   rig.cycles(filled);
   EXPECT_EQ(g_link.status_queued(), Ring::kStatusRing);
-  const double full_us = median(timed_cycles(rig, kTimed));
+  const CycleTimes full = timed_cycles(rig, sink, kTimed);
   const int n = filled + kTimed;
   ASSERT_EQ(rig.loop().counters().cycles, unsigned(n));
   // Every refusal counted: status, states (one per cycle) and plans (every
@@ -72,12 +96,15 @@ TEST(TelemetryBurst, FullRingIsCountedNotBlocking) {
                                   unsigned(n - 1 - int(Ring::kPlanRing));
   EXPECT_EQ(rig.loop().counters().telemetry_drops, expected_drops);
   EXPECT_EQ(rig.loop().counters().telemetry_down_cycles, 0u);  // full is not down
-  // Refusing costs the loop nothing measurable next to its work (the
-  // ratio is generous: a loaded 2-core machine).
-  std::printf("median cycle: %.0f us with the ring full, %.0f us into a null sink (ratio %.3f)\n",
-              full_us, off_us, full_us / off_us);
-  EXPECT_LT(full_us, 1.5 * off_us)
-      << "median cycle " << full_us << " us full, " << off_us << " us off";
+  // Refusing costs the loop nothing next to its work: four refused ring
+  // pushes (well under a microsecond) against a warm re-solve (about a
+  // millisecond). A sink that waited for the held writer would take it all.
+  const double cycle_us = median(full.cycle_us), sink_us = median(full.sink_us);
+  const double worst_sink_us = *std::max_element(full.sink_us.begin(), full.sink_us.end());
+  std::printf("ring full: median cycle %.0f us, of which %.2f us in the sink (worst %.1f us)\n",
+              cycle_us, sink_us, worst_sink_us);
+  EXPECT_LT(sink_us, 0.02 * cycle_us)
+      << "median cycle " << cycle_us << " us, " << sink_us << " us of it in telemetry calls";
 
   // The writer runs again: the queued statuses arrive, then a gap, then
   // statuses that carry the drop count.
