@@ -7,3 +7,8 @@ target_link_libraries(vigil-bench PRIVATE vigil_planner vigil::prebuilt vigil_wa
 # x_0, noisy receding horizon); a table, no assertions.
 add_executable(vigil-robustness robustness.cpp)
 target_link_libraries(vigil-robustness PRIVATE vigil_planner vigil::prebuilt vigil_warnings)
+
+# vigil-continuation: T_adv walked up, each point cold and warm from the
+# previous one (where a game stops having a plan the solver finds); a table.
+add_executable(vigil-continuation continuation.cpp)
+target_link_libraries(vigil-continuation PRIVATE vigil_planner vigil::prebuilt vigil_warnings)
