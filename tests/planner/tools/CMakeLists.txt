@@ -73,3 +73,20 @@ vigil_solve_rejects(scenario-and-file "give one of --scenario, --scenario-file" 
 add_test(NAME vigil-solve.scenario-file-rejects-not-json
   COMMAND sh -c "printf '{\\n \"game\": \"oncoming\",\\n}\\n' > '${out}/not-json.json' && '${expect_failure}' --status 2 'not valid JSON \\(byte [0-9]+\\): parse error at line 3, column 1' '${solve}' --scenario-file '${out}/not-json.json' --out '${out}/x.json'")
 set_tests_properties(vigil-solve.scenario-file-rejects-not-json PROPERTIES LABELS unit)
+
+# The bench tools (planner/bench/) print numbers and never run here; a bad
+# command line is still exit code 2 with their usage line.
+function(bench_tool_rejects tool name)
+  if(NOT TARGET ${tool})
+    return()
+  endif()
+  add_test(NAME ${tool}.rejects-${name}
+    COMMAND ${expect_failure} --status 2 "usage: ${tool}" $<TARGET_FILE:${tool}> ${ARGN})
+  set_tests_properties(${tool}.rejects-${name} PROPERTIES LABELS unit)
+endfunction()
+bench_tool_rejects(vigil-continuation zero-step --step 0)
+bench_tool_rejects(vigil-continuation unknown-scenario --scenario merge)
+bench_tool_rejects(vigil-continuation beyond-horizon --to 16)
+bench_tool_rejects(vigil-continuation from-after-to --from 2 --to 1)
+bench_tool_rejects(vigil-robustness negative-count --cold -1)
+bench_tool_rejects(vigil-robustness not-a-number --noise-m abc)
