@@ -4,6 +4,7 @@
 // solution (same x_0, multipliers and penalties carried), so a boundary the
 // cold solves miss by a bad start shows up as a warm point that still
 // converges. Prints numbers; asserts nothing; deterministic.
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,13 +28,12 @@ struct Settings {
 // coupling rows say.
 template <typename Spec, typename Traj>
 double ego_own_violation(const Spec& spec, const Traj& traj) {
+  std::array<typename Spec::Scalar, Spec::kMaxRows> row_max{};
+  max_violation(spec, traj, 1, &row_max);
   double worst = -1e300;
-  for (int k = 1; k <= Spec::P::K; ++k)
-    for (int r = 0; r < spec.num_rows; ++r)
-      if (spec.rows[r].owner == 0 && spec.rows[r].kind != RowKind::proximity) {
-        const double c = double(constraint_value(spec, spec.rows[r], traj.x[k]).value);
-        if (c > worst) worst = c;
-      }
+  for (int r = 0; r < spec.num_rows; ++r)
+    if (spec.rows[r].owner == 0 && spec.rows[r].kind != RowKind::proximity && row_max[r] > worst)
+      worst = double(row_max[r]);
   return worst;
 }
 

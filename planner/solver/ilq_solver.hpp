@@ -171,7 +171,8 @@ class IlqSolver {
   enum class Inner { converged, stalled, budget, deadline, diverged };
 
   // ILQ iterations at fixed multipliers until the trajectory stops moving.
-  // On entry ws.gain/ws.alpha hold the LQ step at ws.solution.
+  // On entry ws.gain/ws.alpha hold the LQ step at ws.solution, and
+  // `violation` is ws.solution's worst row.
   //
   // Step control is a trust region on the operating point (as iLQGames.jl):
   // the feed-forward is scaled by eta and halved until the rollout stays
@@ -191,11 +192,10 @@ class IlqSolver {
   // iteration never came back from there.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
-                           Scalar& merit0, Scalar tol_x, bool polishing) {
+                           Scalar& merit0, Scalar violation, Scalar tol_x, bool polishing) {
     Stats& st = ws.stats;
     using Rows = std::array<Scalar, Spec::kMaxRows>;
     Scalar eta_cap = Scalar(1), last_change = Scalar(0);
-    Scalar violation = max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max;
     for (int it = 0; it < opt.max_inner_iterations; ++it) {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
       if (deadline.expired()) return Inner::deadline;
@@ -291,6 +291,7 @@ class IlqSolver {
 
     SolveStatus status = SolveStatus::max_iterations;
     std::array<Scalar, Spec::kMaxRows> row_now{};
+    Scalar violation = max_violation(spec, ws.solution, 1, &row_now).max;
     // Inexact augmented Lagrangian: while constraints are still far from met,
     // the inner loop stops at a looser trajectory tolerance; only the last
     // solve before success is held to tol_x.
@@ -305,8 +306,10 @@ class IlqSolver {
         break;
       }
       Scalar merit0 = start.merit;
-      const Inner inner = inner_solve(spec, ws, opt, deadline, merit0, tol_inner, polishing);
+      const Inner inner =
+          inner_solve(spec, ws, opt, deadline, merit0, violation, tol_inner, polishing);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
+      violation = v.max;  // multiplier updates leave the trajectory as it is
       keep_if_best(ws, v.max);
       if (inner == Inner::deadline) {
         status = SolveStatus::deadline;

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "dds_rig.hpp"
 #include "firmware/loop_rig.hpp"
