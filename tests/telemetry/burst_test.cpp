@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dds_rig.hpp"
@@ -111,6 +112,13 @@ TEST(TelemetryBurst, FullRingIsCountedNotBlocking) {
   // The writer runs again: the queued statuses arrive, then a gap, then
   // statuses that carry the drop count.
   g_link.hold(false);
+  // The next statuses must find room: until the writer has taken the queued
+  // ones the ring is still full and the first of them would be refused too
+  // (under load, 130 statuses arrived instead of 131).
+  const auto drain_end = SteadyClock::now() + std::chrono::seconds(10);
+  while (g_link.status_queued() != 0 && SteadyClock::now() < drain_end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(g_link.status_queued(), 0u);
   rig.cycles(3);
   Received got;
   ASSERT_TRUE(poll_until(sub, got, 10, [&] {
