@@ -36,7 +36,7 @@ Violation<typename Spec::Scalar> max_violation(const Spec& spec,
   return v;
 }
 
-// lambda <- max(0, lambda + mu c) at every step; mu grows (to the cap) only
+// lambda <- max(0, lambda + mu (c + ws.backoff)) at every step; mu grows (to the cap) only
 // for rows whose worst violation did not shrink enough since the last update.
 template <typename Spec, typename WS>
 void update_multipliers(const Spec& spec, WS& ws, const SolverOptions<typename Spec::Scalar>& opt,
@@ -44,7 +44,8 @@ void update_multipliers(const Spec& spec, WS& ws, const SolverOptions<typename S
   using Scalar = typename Spec::Scalar;
   for (int k = 1; k <= Spec::P::K; ++k)
     for (int r = 0; r < spec.num_rows; ++r) {
-      const Scalar c = constraint_value(spec, spec.rows[r], ws.solution.x[k]).value;
+      const Scalar c =
+          constraint_value(spec, spec.rows[r], ws.solution.x[k]).value + ws.backoff;
       ws.lambda[k][r] = std::max(Scalar(0), ws.lambda[k][r] + ws.mu[r] * c);
     }
   for (int r = 0; r < spec.num_rows; ++r) {

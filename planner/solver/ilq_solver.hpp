@@ -110,7 +110,7 @@ class IlqSolver {
   static Sweep sweep_solution(const Spec& spec, WS& ws) {
     const Trajectory<P>& traj = ws.solution;
     quadraticise(spec, K, traj.x[K], static_cast<const typename P::Control*>(nullptr),
-                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad);
+                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff);
     for (int i = 0; i < N; ++i) {
       ws.value.Z[i] = ws.quad.Q[i];
       ws.value.zeta[i] = ws.quad.l[i];
@@ -124,7 +124,8 @@ class IlqSolver {
         joint_linearisation(spec, ws.stages[k], ws.lin);
       else
         joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
-      quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad);
+      quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad,
+                   ws.backoff);
       ws.quad.R.array() += ws.damping;
       const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k]);
       if (lq.regularised) ++ws.stats.regularised_steps;
@@ -298,7 +299,9 @@ class IlqSolver {
     Scalar tol_inner = opt.tol_x_loose;
     bool stalled_before = false;
     bool polishing = false;
+    ws.backoff = Scalar(0);
     for (int outer = 0;; ++outer) {
+      if (violation <= opt.backoff_below) ws.backoff = opt.constraint_backoff;
       // The LQ step at the solution under this outer iteration's multipliers.
       const Sweep start = sweep_solution(spec, ws);
       if (!start.finite) {
@@ -355,7 +358,8 @@ class IlqSolver {
         continue;
       }
       polishing = false;
-      tol_inner = std::max(opt.tol_x, std::min(opt.tol_x_loose, Scalar(0.1) * v.max));
+      tol_inner =
+          std::max(opt.tol_x, std::min(opt.tol_x_loose, opt.inner_tolerance_factor * v.max));
       // At the cap, a row still violated cannot be pushed further.
       if ((capped && inner != Inner::budget) || outer + 1 >= opt.max_outer_iterations) {
         status = SolveStatus::infeasible;

@@ -21,6 +21,20 @@ struct SolverOptions {
   Scalar tol_x_loose = Scalar(5e-2);     // inner tolerance while constraints are far from met
   Scalar tol_merit = Scalar(1e-10);      // or: squared first-order residual below this
   Scalar tol_constraint = Scalar(1e-3);  // success: max c <= this (m, m/s, rad)
+  // Once the worst row is within backoff_below of its bound, the penalties
+  // aim at c + constraint_backoff <= 0, a margin inside every bound (m, m/s,
+  // rad); success is still judged on c itself. Aimed at the bound, the
+  // augmented Lagrangian approaches it from outside and slowly: 5 of 16
+  // intersection T_adv points sat at 1-5e-3 for hundreds of iterations and
+  // ended `infeasible`. Aimed 5 mm inside, all 16 converge. Far from
+  // feasible the margin means nothing, and engaged there it changed which
+  // least-violating plan the infeasible oncoming games return.
+  Scalar constraint_backoff = Scalar(5e-3);
+  Scalar backoff_below = Scalar(0.5);
+  // Inexact augmented Lagrangian: between multiplier updates the inner
+  // solve stops once the trajectory moves less than this fraction of the
+  // worst violation (within [tol_x, tol_x_loose]).
+  Scalar inner_tolerance_factor = Scalar(0.5);
   Scalar mu_initial = Scalar(10);        // rows that couple two players (proximity)
   Scalar mu_initial_own = Scalar(10);    // rows on one player's own state
   Scalar mu_growth = Scalar(10);

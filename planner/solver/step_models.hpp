@@ -57,11 +57,13 @@ void joint_linearisation(const Spec& spec, const typename Spec::P::StagePartials
 }
 
 // Every player's cost model at step k (u == nullptr at the terminal step K).
-// Multipliers and penalties enter only for k >= 1: x_0 is fixed.
+// Multipliers and penalties enter only for k >= 1: x_0 is fixed. The
+// penalties hold each row to c + backoff <= 0 (SolverOptions::constraint_backoff).
 template <typename Spec, typename Row>
 void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
                   const typename Spec::P::Control* u, const Row* lambda, const Row* mu, Order order,
-                  QuadraticModel<typename Spec::P>& q) {
+                  QuadraticModel<typename Spec::P>& q,
+                  typename Spec::Scalar backoff = typename Spec::Scalar(0)) {
   using Scalar = typename Spec::Scalar;
   using P = typename Spec::P;
   q.set_zero();
@@ -79,7 +81,8 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
   if (lambda != nullptr && k >= 1) {
     for (int r = 0; r < spec.num_rows; ++r) {
       const auto& row = spec.rows[r];
-      const auto c = constraint_value(spec, row, x);
+      auto c = constraint_value(spec, row, x);
+      c.value += backoff;
       accumulate_penalty(c, (*lambda)[r], (*mu)[r], q.value[row.owner],
                          grad ? &q.l[row.owner] : nullptr, hess ? &q.Q[row.owner] : nullptr);
     }

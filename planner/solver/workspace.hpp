@@ -60,6 +60,7 @@ struct Workspace {
   bool stages_match_solution = false;
 
   Scalar damping = Scalar(0);  // Levenberg-Marquardt term on R_ii, adapted per iteration
+  Scalar backoff = Scalar(0);  // margin the penalties aim inside every bound, this solve
   SolveStats<Scalar, P::N, MaxMerit> stats;
   bool has_solution = false;  // a solution exists to warm-start from
 };

@@ -43,6 +43,21 @@ TEST(IntersectionSweep, TAdv1ConvergesKeepingSixMetres) {
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
+// Between the sweep's three points too: every T_adv from 0 to 1.5 s in
+// steps of 0.1 s converges cold. Before the constraint margin
+// (SolverOptions::constraint_backoff) 5 of these 16 ended `infeasible` at
+// 1-5e-3, so the three sweep points were among the lucky ones.
+TEST(IntersectionSweep, EveryTenthOfASecondUpTo1p5Converges) {
+  static Solver::WS ws;
+  for (int tenths = 0; tenths <= 15; ++tenths) {
+    const double t = 0.1 * tenths;
+    const auto& st = solve_at(t, ws);
+    EXPECT_EQ(st.status, SolveStatus::converged)
+        << "T_adv " << t << " s: " << to_string(st.status) << ", violation " << st.max_violation;
+    EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3) << "T_adv " << t << " s";
+  }
+}
+
 // The paper: with a longer adversarial window the ego accelerates to clear
 // the conflict zone sooner. Every point's plan is within 1e-3 of feasible.
 TEST(IntersectionSweep, EgoHurriesMoreAsTAdvGrows) {

@@ -152,5 +152,33 @@ TEST(ConstraintRows, PenaltiesEnterFromStepOne) {
   }
 }
 
+// The solver's margin (SolverOptions::constraint_backoff): every row's
+// penalty is the augmented-Lagrangian term of c + backoff, so a row met by
+// less than the margin still pulls.
+TEST(ConstraintRows, BackoffShiftsEveryRowsPenalty) {
+  const Spec spec = make_spec();
+  std::mt19937 rng(34);
+  const State x = scene(rng, spec, Spot::vertex, true);
+  const Control u = random_control(rng);
+  Row lambda, mu;
+  active_multipliers(rng, spec, x, lambda, mu);
+  const double backoff = 0.05;
+  planner::QuadraticModel<P> shifted, plain;
+  quadraticise_at(spec, 1, x, &u, &lambda, &mu, planner::Order::gradient, shifted, backoff);
+  quadraticise_at(spec, 1, x, &u, &lambda, &mu, planner::Order::gradient, plain);
+  for (int i = 0; i < P::N; ++i) {
+    double change = 0;
+    for (int r = 0; r < spec.num_rows; ++r)
+      if (spec.rows[r].owner == i) {
+        const double c = reference_constraint(spec, spec.rows[r], x);
+        change += reference_penalty(c + backoff, lambda[r], mu[r]) -
+                  reference_penalty(c, lambda[r], mu[r]);
+      }
+    ASSERT_GT(std::abs(change), 1e-3) << "the test needs a visible change, player " << i;
+    EXPECT_NEAR(shifted.value[i] - plain.value[i], change, 1e-10 * (1 + std::abs(plain.value[i])))
+        << "player " << i;
+  }
+}
+
 }  // namespace
 }  // namespace vigil::test

@@ -37,8 +37,9 @@ inline Spec make_spec() { return planner::scenario::intersection<double, kK>(kAd
 // under -Werror): a false positive, the segment never leaves the vector.
 [[gnu::noinline]] inline void quadraticise_at(const Spec& spec, int k, const State& x,
                                               const Control* u, const Row* lambda, const Row* mu,
-                                              planner::Order order, planner::QuadraticModel<P>& q) {
-  planner::quadraticise(spec, k, x, u, lambda, mu, order, q);
+                                              planner::Order order, planner::QuadraticModel<P>& q,
+                                              double backoff = 0.0) {
+  planner::quadraticise(spec, k, x, u, lambda, mu, order, q, backoff);
 }
 
 inline double uniform(std::mt19937& rng, double lo, double hi) {
