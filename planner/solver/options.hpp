@@ -26,11 +26,11 @@ struct SolverOptions {
   // rad); success is still judged on c itself. Aimed at the bound, the
   // augmented Lagrangian approaches it from outside and slowly: 5 of 16
   // intersection T_adv points sat at 1-5e-3 for hundreds of iterations and
-  // ended `infeasible`. Aimed 5 mm inside, all 16 converge. Far from
-  // feasible the margin means nothing, and engaged there it changed which
-  // least-violating plan the infeasible oncoming games return.
+  // ended `infeasible`. Aimed 5 mm inside, all 16 converge. Engaged from
+  // 0.5 instead of 0.05, it also changed the infeasible games' plans, and
+  // the SIL campaign's stops: 21 collisions of 160 instead of none.
   Scalar constraint_backoff = Scalar(5e-3);
-  Scalar backoff_below = Scalar(0.5);
+  Scalar backoff_below = Scalar(5e-2);
   // Inexact augmented Lagrangian: between multiplier updates the inner
   // solve stops once the trajectory moves less than this fraction of the
   // worst violation (within [tol_x, tol_x_loose]).
