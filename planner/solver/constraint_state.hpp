@@ -44,8 +44,7 @@ void update_multipliers(const Spec& spec, WS& ws, const SolverOptions<typename S
   using Scalar = typename Spec::Scalar;
   for (int k = 1; k <= Spec::P::K; ++k)
     for (int r = 0; r < spec.num_rows; ++r) {
-      const Scalar c =
-          constraint_value(spec, spec.rows[r], ws.solution.x[k]).value + ws.backoff;
+      const Scalar c = constraint_value(spec, spec.rows[r], ws.solution.x[k]).value + ws.backoff;
       ws.lambda[k][r] = std::max(Scalar(0), ws.lambda[k][r] + ws.mu[r] * c);
     }
   for (int r = 0; r < spec.num_rows; ++r) {

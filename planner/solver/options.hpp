@@ -35,8 +35,8 @@ struct SolverOptions {
   // solve stops once the trajectory moves less than this fraction of the
   // worst violation (within [tol_x, tol_x_loose]).
   Scalar inner_tolerance_factor = Scalar(0.5);
-  Scalar mu_initial = Scalar(10);        // rows that couple two players (proximity)
-  Scalar mu_initial_own = Scalar(10);    // rows on one player's own state
+  Scalar mu_initial = Scalar(10);      // rows that couple two players (proximity)
+  Scalar mu_initial_own = Scalar(10);  // rows on one player's own state
   Scalar mu_growth = Scalar(10);
   Scalar mu_max = Scalar(1e6);  // the cap; a violation left at the cap is "infeasible"
   // A row's mu grows only when its violation did not shrink by this factor.
