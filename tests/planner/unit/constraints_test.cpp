@@ -121,15 +121,28 @@ TEST(ConstraintRows, PenaltyIsTheAugmentedLagrangianTerm) {
   EXPECT_NEAR(l(1), 10.0, 1e-14);
 }
 
+// A scene near a polyline vertex with every row's multiplier active.
+struct PenalisedScene {
+  Spec spec = make_spec();
+  State x;
+  Control u;
+  Row lambda, mu;
+  explicit PenalisedScene(unsigned seed) {
+    std::mt19937 rng(seed);
+    x = scene(rng, spec, Spot::vertex, true);
+    u = random_control(rng);
+    active_multipliers(rng, spec, x, lambda, mu);
+  }
+};
+
 // x_0 is given, so its multipliers would change nothing the players choose:
 // penalties enter quadraticise from step 1 on (step_models.hpp).
 TEST(ConstraintRows, PenaltiesEnterFromStepOne) {
-  const Spec spec = make_spec();
-  std::mt19937 rng(33);
-  const State x = scene(rng, spec, Spot::vertex, true);
-  const Control u = random_control(rng);
-  Row lambda, mu;
-  active_multipliers(rng, spec, x, lambda, mu);
+  const PenalisedScene s(33);
+  const Spec& spec = s.spec;
+  const State& x = s.x;
+  const Row &lambda = s.lambda, &mu = s.mu;
+  const Control& u = s.u;
   planner::QuadraticModel<P> with, without;
   for (const int k : {0, 1}) {
     quadraticise_at(spec, k, x, &u, &lambda, &mu, planner::Order::gradient, with);
@@ -156,23 +169,19 @@ TEST(ConstraintRows, PenaltiesEnterFromStepOne) {
 // penalty is the augmented-Lagrangian term of c + backoff, so a row met by
 // less than the margin still pulls.
 TEST(ConstraintRows, BackoffShiftsEveryRowsPenalty) {
-  const Spec spec = make_spec();
-  std::mt19937 rng(34);
-  const State x = scene(rng, spec, Spot::vertex, true);
-  const Control u = random_control(rng);
-  Row lambda, mu;
-  active_multipliers(rng, spec, x, lambda, mu);
+  const PenalisedScene s(34);
   const double backoff = 0.05;
   planner::QuadraticModel<P> shifted, plain;
-  quadraticise_at(spec, 1, x, &u, &lambda, &mu, planner::Order::gradient, shifted, backoff);
-  quadraticise_at(spec, 1, x, &u, &lambda, &mu, planner::Order::gradient, plain);
+  quadraticise_at(s.spec, 1, s.x, &s.u, &s.lambda, &s.mu, planner::Order::gradient, shifted,
+                  backoff);
+  quadraticise_at(s.spec, 1, s.x, &s.u, &s.lambda, &s.mu, planner::Order::gradient, plain);
   for (int i = 0; i < P::N; ++i) {
     double change = 0;
-    for (int r = 0; r < spec.num_rows; ++r)
-      if (spec.rows[r].owner == i) {
-        const double c = reference_constraint(spec, spec.rows[r], x);
-        change += reference_penalty(c + backoff, lambda[r], mu[r]) -
-                  reference_penalty(c, lambda[r], mu[r]);
+    for (int r = 0; r < s.spec.num_rows; ++r)
+      if (s.spec.rows[r].owner == i) {
+        const double c = reference_constraint(s.spec, s.spec.rows[r], s.x);
+        change += reference_penalty(c + backoff, s.lambda[r], s.mu[r]) -
+                  reference_penalty(c, s.lambda[r], s.mu[r]);
       }
     ASSERT_GT(std::abs(change), 1e-3) << "the test needs a visible change, player " << i;
     EXPECT_NEAR(shifted.value[i] - plain.value[i], change, 1e-10 * (1 + std::abs(plain.value[i])))
