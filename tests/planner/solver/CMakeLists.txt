@@ -23,6 +23,7 @@ if(VIGIL_LONG_TESTS)
 
   # 200 receding-horizon re-solves with warm starts (math.md §7).
   vigil_test(vigil-test-receding-horizon solver receding_horizon_test.cpp)
+  vigil_test(vigil-test-intersection-receding solver intersection_receding_test.cpp)
 endif()
 
 # Single precision: the same game converges in float and matches double.

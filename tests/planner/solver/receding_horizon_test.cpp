@@ -14,6 +14,7 @@
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"
+#include "receding.hpp"
 #include "solver_checks.hpp"
 
 namespace vigil::planner {
@@ -23,104 +24,10 @@ namespace {
 // 2-15 s (T_adv = 2.5 s, depending on the solver version) in Release, so the
 // whole file stays well under a minute without a smaller horizon.
 using Spec = scenario::OncomingSpec<double, 150>;
-using Solver = IlqSolver<Spec>;
-constexpr int kResolves = 200;
-
-bool finite(const Solver::WS& ws) {
-  const auto& st = ws.stats;
-  for (double c : st.cost)
-    if (!std::isfinite(c)) return false;
-  return test::solution_is_finite(ws) && test::stats_have_no_nan(st) &&
-         std::isfinite(st.max_violation) && std::isfinite(st.merit);
-}
-
-struct Record {
-  int cold_iterations = 0;
-  SolveStatus cold_status = SolveStatus::invalid_input;
-  long warm_iterations = 0;
-  int max_warm_iterations = 0;
-  int count[6] = {};         // warm solves per SolveStatus
-  int first_failure = -1;    // first re-solve that diverged, was rejected or went non-finite
-  int non_finite = 0;        // re-solves with a NaN/Inf anywhere in the result
-  int window_errors = 0;     // re-solves whose adversarial window is not where it should be
-  int first_converged = -1;  // first re-solve that converged
-  int dishonest = 0;         // "converged" with a constraint violated beyond tol
-  // From the first convergence on: worst violation, and re-solves that ended
-  // neither converged nor infeasible (budget spent).
-  double max_violation_after_first_converged = -1e300;
-  int unfinished_after_first_converged = 0;
-};
-
-Solver::WS& workspace() {
-  static Solver::WS ws;
-  return ws;
-}
-
-// Cold solve, then kResolves times: x0 <- the plan's x[1] (the state the ego
-// measures one step later if everyone follows the plan), shift by one, resolve.
-// Failures are counted rather than asserted one by one, so that a bad run
-// prints one line per kind of failure.
-Record receding(Spec& spec) {
-  auto& ws = workspace();
-  const SolverOptions<double> opt;
-  Record run;
-  const auto& cold = Solver::solve(spec, ws, opt);
-  run.cold_iterations = cold.iterations;
-  run.cold_status = cold.status;
-  const Window w0 = spec.window[1];
-  for (int r = 1; r <= kResolves; ++r) {
-    spec.x0 = ws.solution.x[1];
-    shift_solution(spec, ws, 1);
-    const bool absolute = spec.anchor == WindowAnchor::absolute;
-    const Window expect =
-        absolute ? Window{std::max(0, w0.begin - r), std::max(0, w0.end - r)} : w0;
-    if (spec.window[1].begin != expect.begin || spec.window[1].end != expect.end ||
-        spec.window[0].begin != spec.window[0].end)  // the ego's stays empty
-      ++run.window_errors;
-    const auto& st = Solver::resolve(spec, ws, opt);
-    const bool failed = !st.warm_started || st.status == SolveStatus::invalid_input ||
-                        st.status == SolveStatus::diverged || !ws.has_solution;
-    const bool nan = !finite(ws);
-    run.non_finite += nan;
-    if ((failed || nan) && run.first_failure < 0) run.first_failure = r;
-    run.warm_iterations += st.iterations;
-    run.max_warm_iterations = std::max(run.max_warm_iterations, st.iterations);
-    ++run.count[int(st.status)];
-    if (st.status == SolveStatus::converged && run.first_converged < 0) run.first_converged = r;
-    if (st.status == SolveStatus::converged && !(st.max_violation <= opt.tol_constraint))
-      ++run.dishonest;
-    if (run.first_converged >= 0) {
-      run.max_violation_after_first_converged =
-          std::max(run.max_violation_after_first_converged, st.max_violation);
-      if (st.status != SolveStatus::converged && st.status != SolveStatus::infeasible)
-        ++run.unfinished_after_first_converged;
-    }
-  }
-  return run;
-}
-
-// The properties every variant shares: nothing failed, nothing non-finite,
-// windows where they belong.
-void expect_no_failure(const Record& run) {
-  EXPECT_EQ(run.count[int(SolveStatus::diverged)], 0)
-      << "first failure at re-solve " << run.first_failure;
-  EXPECT_EQ(run.count[int(SolveStatus::invalid_input)], 0);
-  EXPECT_EQ(run.non_finite, 0) << "first failure at re-solve " << run.first_failure;
-  EXPECT_EQ(run.window_errors, 0);
-  EXPECT_EQ(run.first_failure, -1);
-}
-
-std::ostream& operator<<(std::ostream& os, const Record& run) {
-  os << "cold " << to_string(run.cold_status) << " in " << run.cold_iterations
-     << " iterations; warm total " << run.warm_iterations << " (max " << run.max_warm_iterations
-     << "); statuses:";
-  for (int s = 0; s < 6; ++s)
-    if (run.count[s]) os << ' ' << to_string(SolveStatus(s)) << '=' << run.count[s];
-  return os << "; first converged " << run.first_converged << ", worst violation since "
-            << run.max_violation_after_first_converged;
-}
-
-double mean_warm(const Record& run) { return double(run.warm_iterations) / kResolves; }
+using test::kResolves;
+using test::mean_warm;
+using test::receding;
+using test::Record;
 
 // T_adv = 0: the benign game. Every re-solve converges. Measured (solver of
 // commit 0b1246c): cold 68 iterations; warm mean 2.07 (max 15, the first

@@ -1,0 +1,33 @@
+// The receding horizon of the intersection game (math.md §7), which
+// RecedingHorizon covers for oncoming: 200 warm re-solves at T_adv = 0.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/intersection.hpp"
+#include "receding.hpp"
+
+namespace vigil::planner {
+namespace {
+
+// T_adv = 0, the three players cooperative. Measured (ec1e0ad): cold 147
+// iterations; all 200 re-solves converged, mean 4.2 iterations (max 24: the
+// pedestrian's and the left turner's passing steps enter the plan's first
+// second). The bound, a tenth of the cold count (14.7), leaves a factor ~3.5.
+// Before the constraint margin (886368d) 12 of 20 noisy cycles of
+// vigil-robustness converged at this point; without noise this test is
+// about the loop, not about noise.
+TEST(IntersectionRecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
+  static auto spec = scenario::intersection<double, 150>(0);
+  const test::Record run = test::receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+}
+
+}  // namespace
+}  // namespace vigil::planner
