@@ -57,6 +57,18 @@ sil_test(sil-distracted-seed1-tadv-2.5-keeps-2m
   "${check} expect ${runs}/distracted-2.5 collision eq false"
   "${check} expect ${runs}/distracted-2.5 min_separation_m ge 2.0")
 
+# The aggressive car heads for the ego the whole run. Whether they touch
+# depends on where and how the ego comes to a stop, which every solver
+# change can move: engaging the constraint margin from a violation of 0.5
+# (98481a9) made all 20 campaign runs at T_adv = 2.5 s collide, seed 1
+# among them, and no test here saw it. One seed per campaign T_adv.
+foreach(t 0 1 2.5 4)
+  sil_test(sil-aggressive-seed1-tadv-${t}-no-collision
+    "${sil} --behavior aggressive --seed 1 --t-adv ${t} --duration 15 ${quiet} --out ${runs}/aggressive-${t}"
+    "${check} expect ${runs}/aggressive-${t} collision eq false"
+    "${check} finite ${runs}/aggressive-${t}")
+endforeach()
+
 # NaN states and dropouts injected in the sensors: rejected by the
 # firmware (counted), never executed, and the run ends in a sane mode.
 sil_test(sil-injected-faults-are-rejected
