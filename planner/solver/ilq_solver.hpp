@@ -239,11 +239,13 @@ class IlqSolver {
       // per iteration for 50 iterations); the relaxed step x + eta (G(x) - x)
       // has the same fixed point and damps it.
       if (polishing && it > 0 && change > Scalar(0.98) * last_change)
-        eta_cap = std::max(eta_cap * Scalar(0.5), Scalar(0.125));
+        eta_cap = std::max(eta_cap * Scalar(0.5), std::min(opt.polish_step_floor, Scalar(1)));
       last_change = change;
       if (eta == Scalar(1)) ws.damping /= opt.damping_growth;
       if (ws.damping < opt.damping_min) ws.damping = Scalar(0);
       accept_candidate(ws);
+      st.last_change = change;
+      st.last_step_scale = eta;
       violation = candidate_violation;
       const Sweep next = sweep_solution(spec, ws);
       if (!next.finite) return Inner::diverged;

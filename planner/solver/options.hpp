@@ -18,6 +18,11 @@ struct SolverOptions {
   Scalar step_violation_slack = Scalar(0.2);
   Scalar step_violation_factor = Scalar(2);
   Scalar tol_x = Scalar(1e-3);  // convergence: max |x_new - x| over the trajectory (m, rad, m/s)
+  // While polishing, a step whose change stops shrinking halves the step
+  // scale eta, down to this floor; 1 turns the relaxation off. The test
+  // above is on the relaxed step, so at eta = 1/8 the full step may be up
+  // to 8 tol_x (SolveStats::last_step_scale says which).
+  Scalar polish_step_floor = Scalar(0.125);
   Scalar tol_x_loose = Scalar(5e-2);     // inner tolerance while constraints are far from met
   Scalar tol_merit = Scalar(1e-10);      // or: squared first-order residual below this
   Scalar tol_constraint = Scalar(1e-3);  // success: max c <= this (m, m/s, rad)

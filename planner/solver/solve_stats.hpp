@@ -23,6 +23,12 @@ struct SolveStats {
   int worst_row = -1;
   int worst_step = -1;
   Scalar merit = Scalar(0);      // squared feedback first-order residual at the returned iterate
+  // The last accepted step: its largest state change (m, rad, m/s) and its
+  // feed-forward scale eta. `converged` means last_change < tol_x, and
+  // while polishing eta may be as small as 1/8, so the full step
+  // (last_change / last_step_scale) can be 8 times tol_x.
+  Scalar last_change = Scalar(0);
+  Scalar last_step_scale = Scalar(0);
   std::array<Scalar, N> cost{};  // J_i, game cost only
   std::array<Scalar, MaxMerit> merit_history{};
   int merit_count = 0;

@@ -8,12 +8,14 @@ namespace vigil::tools {
 
 const char* const kSolveUsage =
     "usage: vigil-solve --scenario oncoming|intersection|merge --t-adv SECONDS\n"
-    "                   [--steps 100|150] [--warm-start FILE.json] [--max-iterations N]\n"
+    "                   [--steps 100|150] [--warm-start FILE.json] [SOLVER OPTIONS]\n"
     "                   --out FILE.json\n"
     "       vigil-solve --scenario-file SCENARIO.json [--t-adv SECONDS] [--steps 100|150]\n"
-    "                   [--warm-start FILE.json] [--max-iterations N] --out FILE.json\n"
+    "                   [--warm-start FILE.json] [SOLVER OPTIONS] --out FILE.json\n"
     "       vigil-solve --dump-scenario oncoming|intersection [--t-adv SECONDS] --out "
-    "SCENARIO.json\n";
+    "SCENARIO.json\n"
+    "solver options: --max-iterations N, --tol-x M (convergence step, m, rad, m/s),\n"
+    "                --polish-step-floor ETA (in (0, 1]; 1: no relaxed steps)\n";
 
 namespace {
 
@@ -65,6 +67,13 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
     } else if (flag == "--max-iterations") {
       if (!parse_int(value, args.max_iterations) || args.max_iterations < 1)
         return "--max-iterations needs a positive integer, got \"" + std::string(value) + "\"";
+    } else if (flag == "--tol-x") {
+      if (!parse_double(value, args.tol_x) || !(args.tol_x > 0))
+        return "--tol-x needs a positive number (m, rad, m/s), got \"" + std::string(value) + "\"";
+    } else if (flag == "--polish-step-floor") {
+      if (!parse_double(value, args.polish_step_floor) || !(args.polish_step_floor > 0) ||
+          args.polish_step_floor > 1)
+        return "--polish-step-floor needs a number in (0, 1], got \"" + std::string(value) + "\"";
     } else if (flag == "--out") {
       args.out = value;
     } else {

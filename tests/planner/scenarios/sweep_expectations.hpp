@@ -50,6 +50,11 @@ void expect_status(const Stats& st, SolveStatus want) {
       << st.max_violation << " (row " << st.worst_row << ", step " << st.worst_step << ")";
   if (st.status == SolveStatus::converged) {
     EXPECT_LE(st.max_violation, 1e-3);
+    // The convergence test passed on the last step, which may be relaxed
+    // down to the default floor of 1/8 (SolverOptions::polish_step_floor).
+    EXPECT_LT(st.last_change, 1e-3);
+    EXPECT_GE(st.last_step_scale, 0.125);
+    EXPECT_LE(st.last_step_scale, 1.0);
   }
   if (st.status == SolveStatus::infeasible) {
     EXPECT_GT(st.max_violation, 1e-3);

@@ -27,6 +27,8 @@ vigil_solve_rejects(t-adv-beyond-horizon "bad_window" --scenario oncoming --t-ad
 vigil_solve_rejects(steps "--steps must be 100 or 150" --scenario oncoming --t-adv 1 --steps 120 --out x.json)
 vigil_solve_rejects(missing-warm-file "cannot open warm-start file" --scenario oncoming --t-adv 0 --warm-start /nonexistent.json --out ${out}/x.json)
 vigil_solve_rejects(unknown-option "unknown option --fast" --fast 1)
+vigil_solve_rejects(zero-tol-x "--tol-x needs a positive number" --scenario oncoming --t-adv 0 --tol-x 0 --out x.json)
+vigil_solve_rejects(step-floor-above-1 "--polish-step-floor needs a number in (0, 1]" --scenario oncoming --t-adv 0 --polish-step-floor 2 --out x.json)
 
 # Scenario files (README "Scenario files"). The checked-in files are what
 # --dump-scenario writes (they never drift from the headers); a file solves
