@@ -22,7 +22,7 @@ struct SolveStats {
   Scalar max_violation = Scalar(0);  // max over rows and steps 1..K of c (<= 0 feasible)
   int worst_row = -1;
   int worst_step = -1;
-  Scalar merit = Scalar(0);      // squared feedback first-order residual at the returned iterate
+  Scalar merit = Scalar(0);  // squared feedback first-order residual at the returned iterate
   // The last accepted step: its largest state change (m, rad, m/s) and its
   // feed-forward scale eta. `converged` means last_change < tol_x, and
   // while polishing eta may be as small as 1/8, so the full step

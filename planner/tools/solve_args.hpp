@@ -14,7 +14,7 @@ struct SolveArgs {
   int steps = 150;
   std::string warm_start;  // empty: cold start
   std::string out;
-  int max_iterations = 0;  // 0: the solver's default
+  int max_iterations = 0;        // 0: the solver's default
   double tol_x = 0;              // 0: the solver's default (m, rad, m/s)
   double polish_step_floor = 0;  // 0: the solver's default; 1: no relaxed steps
 };
