@@ -28,16 +28,30 @@ sil_test(sil-lockstep-is-repeatable
   "${sil} ${noisy} ${quiet} --out ${runs}/repeat-b"
   "${check} same ${runs}/repeat-a ${runs}/repeat-b")
 
-# Cooperative oncoming traffic: no collision at any campaign T_adv. At
-# T_adv >= 2.5 s the solver finds no plan whose conduct rows hold (issue 2),
-# the firmware refuses them and brakes in lane (SAFE_STOP); the test holds
-# the outcome, the README says how it is reached.
-foreach(t 0 1 2.5 4)
-  sil_test(sil-cooperative-oncoming-tadv-${t}-no-collision
-    "${sil} --behavior cooperative --t-adv ${t} --duration 15 ${quiet} --out ${runs}/coop-${t}"
-    "${check} expect ${runs}/coop-${t} collision eq false"
-    "${check} finite ${runs}/coop-${t}")
-endforeach()
+# no_collision_at_every_t_adv(NAME ARGS): a 15 s run with vigil-sil ARGS
+# at each campaign T_adv ends without a collision, every number finite.
+function(no_collision_at_every_t_adv name args)
+  foreach(t 0 1 2.5 4)
+    set(dir ${runs}/${name}-${t})
+    sil_test(sil-${name}-tadv-${t}-no-collision
+      "${sil} ${args} --t-adv ${t} --duration 15 ${quiet} --out ${dir}"
+      "${check} expect ${dir} collision eq false"
+      "${check} finite ${dir}")
+  endforeach()
+endfunction()
+
+# Cooperative oncoming traffic. At T_adv >= 2.5 s the solver finds no plan
+# whose conduct rows hold (issue 2), the firmware refuses them and brakes
+# in lane (SAFE_STOP); the test holds the outcome, the README says how it
+# is reached.
+no_collision_at_every_t_adv(cooperative-oncoming "--behavior cooperative")
+
+# The aggressive car heads for the ego the whole run. Whether they touch
+# depends on where and how the ego comes to a stop, which every solver
+# change can move: engaging the constraint margin from a violation of 0.5
+# (98481a9) made all 20 campaign runs at T_adv = 2.5 s collide, seed 1
+# among them, and no test here saw it.
+no_collision_at_every_t_adv(aggressive-seed1 "--behavior aggressive --seed 1")
 
 # The distracted-driver finding (README, "SIL"). What the issue hoped for:
 # T_adv = 0 comes within 1 m while T_adv = 2.5 s keeps >= 2 m. What is true
@@ -56,18 +70,6 @@ sil_test(sil-distracted-seed1-tadv-2.5-keeps-2m
   "${sil} --behavior distracted --seed 1 --t-adv 2.5 --duration 15 ${quiet} --out ${runs}/distracted-2.5"
   "${check} expect ${runs}/distracted-2.5 collision eq false"
   "${check} expect ${runs}/distracted-2.5 min_separation_m ge 2.0")
-
-# The aggressive car heads for the ego the whole run. Whether they touch
-# depends on where and how the ego comes to a stop, which every solver
-# change can move: engaging the constraint margin from a violation of 0.5
-# (98481a9) made all 20 campaign runs at T_adv = 2.5 s collide, seed 1
-# among them, and no test here saw it. One seed per campaign T_adv.
-foreach(t 0 1 2.5 4)
-  sil_test(sil-aggressive-seed1-tadv-${t}-no-collision
-    "${sil} --behavior aggressive --seed 1 --t-adv ${t} --duration 15 ${quiet} --out ${runs}/aggressive-${t}"
-    "${check} expect ${runs}/aggressive-${t} collision eq false"
-    "${check} finite ${runs}/aggressive-${t}")
-endforeach()
 
 # NaN states and dropouts injected in the sensors: rejected by the
 # firmware (counted), never executed, and the run ends in a sane mode.
