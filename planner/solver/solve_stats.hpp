@@ -26,7 +26,8 @@ struct SolveStats {
   // The last accepted step: its largest state change (m, rad, m/s) and its
   // feed-forward scale eta. `converged` means last_change < tol_x, and
   // while polishing eta may be as small as 1/8, so the full step
-  // (last_change / last_step_scale) can be 8 times tol_x.
+  // (last_change / last_step_scale) can be 8 times tol_x. Both 0 when the
+  // solve took no step.
   Scalar last_change = Scalar(0);
   Scalar last_step_scale = Scalar(0);
   std::array<Scalar, N> cost{};  // J_i, game cost only

@@ -85,7 +85,7 @@ nlohmann::json solution_json(const char* scenario, double t_adv_s, const Spec& s
   if (!finite) return j;  // no NaN or Inf ever appears in the file
 
   j["max_constraint_violation"] = double(st.max_violation);
-  // How settled the plan is ("Using the solver"); no NaN or Inf in the file.
+  // How settled the plan is (README, "The sweeps"); no NaN or Inf in the file.
   if (std::isfinite(double(st.merit))) j["merit"] = double(st.merit);
   j["last_change"] = double(st.last_change);
   j["last_step_scale"] = double(st.last_step_scale);
