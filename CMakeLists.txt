@@ -11,6 +11,7 @@ option(VIGIL_BUILD_TOOLS "Host tools (vigil-solve, ...)" ON)
 option(VIGIL_BUILD_BENCH "Google Benchmark target vigil-bench (never in ctest)" ON)
 option(VIGIL_LONG_TESTS "Whole-game tests that take minutes under sanitizers" ON)
 option(VIGIL_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(VIGIL_CAMPAIGN_TEST "The 160-run SIL campaign as a ctest test (label campaign, ~4 min)" OFF)
 
 # Eigen is header-only: point at its folder directly so cross builds, whose
 # find-root hides the host's CMake packages, see the same headers.

@@ -53,6 +53,19 @@ no_collision_at_every_t_adv(cooperative-oncoming "--behavior cooperative")
 # among them, and no test here saw it.
 no_collision_at_every_t_adv(aggressive-seed1 "--behavior aggressive --seed 1")
 
+# The whole default campaign (T_adv 0, 1, 2.5, 4 x distracted, aggressive x
+# 20 seeds), no collision in any run. About 4 minutes on two cores, so only
+# with -DVIGIL_CAMPAIGN_TEST=ON, never in .ci/run: the check for a solver
+# change that moves where the ego stops.
+if(VIGIL_CAMPAIGN_TEST)
+  sil_test(sil-campaign-no-collision
+    "rm -rf ${runs}/campaign"
+    "${sil} --campaign --out ${runs}/campaign"
+    "${check} campaign ${runs}/campaign 160")
+  set_tests_properties(sil-campaign-no-collision PROPERTIES LABELS "sim;campaign" TIMEOUT 1800
+                       RUN_SERIAL TRUE)
+endif()
+
 # The distracted-driver finding (README, "SIL"). What the issue hoped for:
 # T_adv = 0 comes within 1 m while T_adv = 2.5 s keeps >= 2 m. What is true
 # with seed 1: T_adv = 0 keeps >= 4.5 m (10 Hz replanning on measured states

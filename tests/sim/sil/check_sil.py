@@ -6,6 +6,7 @@
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
   check_sil.py finite RUN               every logged state and command is finite
+  check_sil.py campaign DIR RUNS        DIR/campaign.json holds RUNS runs and none collided
 """
 import json
 import math
@@ -61,6 +62,20 @@ def main(argv):
             if not all(math.isfinite(v) for v in values):
                 sys.exit(f"non-finite value at line {i + 1}: {r}")
         print("all finite")
+        return
+    if len(argv) == 4 and argv[1] == "campaign":
+        runs = json.load(open(f"{argv[2]}/campaign.json"))
+        if len(runs) != int(argv[3]):
+            sys.exit(f"{len(runs)} runs in {argv[2]}/campaign.json, expected {argv[3]}")
+        hit = [r for r in runs if r["collision"]]
+        for r in hit:
+            print(f"collision: {r['behavior']} T_adv {r['t_adv_s']} s seed {r['seed']}"
+                  f" at {r['collision_time_s']:.2f} s")
+        closest = min(runs, key=lambda r: r["min_separation_m"])
+        print(f"{len(hit)} collisions in {len(runs)} runs; closest {closest['min_separation_m']:.2f} m"
+              f" ({closest['behavior']}, T_adv {closest['t_adv_s']} s, seed {closest['seed']})")
+        if hit:
+            sys.exit(1)
         return
     sys.exit(__doc__)
 
