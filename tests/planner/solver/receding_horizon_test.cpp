@@ -6,9 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
-#include <ostream>
 
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
