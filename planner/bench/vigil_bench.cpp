@@ -47,11 +47,16 @@ void cold(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
 }
 
 // One receding-horizon step: the plan of the previous cycle shifted by one
-// step, x_0 moved to where the plan said the game would be, re-solved.
+// step, x_0 moved to where the plan said the game would be, re-solved. With
+// the scenarios' relative windows the re-solve is a new game (one more step
+// is adversarial than in the shifted plan); with absolute ones the window
+// slides with the plan and the re-solve is the old game's subgame.
 template <typename Spec>
-void warm(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
+void warm(benchmark::State& state, Spec (*make)(int), double t_adv_s,
+          WindowAnchor anchor = WindowAnchor::relative) {
   using G = Game<Spec>;
   G::spec = make(steps_before(t_adv_s, 0.1));
+  G::spec.anchor = anchor;
   SolverOptions<double> opt;
   G::Solver::solve(G::spec, G::warm, opt);
   Spec shifted = G::spec;
@@ -112,6 +117,11 @@ using namespace vigil::planner::scenario;
   BENCHMARK_CAPTURE(warm, name, make, t_adv)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(backward, name, make, t_adv)->Unit(benchmark::kMillisecond);
 
+// The absolute-window re-solve, where the window is not empty.
+#define VIGIL_BENCH_WARM_ABSOLUTE(name, make, t_adv)                            \
+  BENCHMARK_CAPTURE(warm, name##_absolute, make, t_adv, WindowAnchor::absolute) \
+      ->Unit(benchmark::kMillisecond);
+
 // Each game at the first point of its sweep (where every game converges) and
 // at a middle one (scenarios.md).
 VIGIL_BENCH_GAME(oncoming_K100_tadv0, (&oncoming<double, 100>), 0.0)
@@ -124,6 +134,10 @@ VIGIL_BENCH_GAME(intersection_K100_tadv0p5, (&intersection<double, 100>), 0.5)
 VIGIL_BENCH_GAME(intersection_K150_tadv0p5, (&intersection<double, 150>), 0.5)
 VIGIL_BENCH_GAME(merge_K100_tadv1, (&merge<double, 100>), 1.0)
 VIGIL_BENCH_GAME(merge_K150_tadv1, (&merge<double, 150>), 1.0)
+VIGIL_BENCH_WARM_ABSOLUTE(oncoming_K150_tadv2p5, (&oncoming<double, 150>), 2.5)
+VIGIL_BENCH_WARM_ABSOLUTE(intersection_K100_tadv0p5, (&intersection<double, 100>), 0.5)
+VIGIL_BENCH_WARM_ABSOLUTE(intersection_K150_tadv0p5, (&intersection<double, 150>), 0.5)
+VIGIL_BENCH_WARM_ABSOLUTE(merge_K150_tadv1, (&merge<double, 150>), 1.0)
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // The receding horizon of the intersection game (math.md §7), which
-// RecedingHorizon covers for oncoming: 200 warm re-solves at T_adv = 0.
+// RecedingHorizon covers for oncoming: 200 warm re-solves at T_adv = 0, and
+// at 0.5 s with an absolute window.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -20,6 +21,24 @@ namespace {
 // about the loop, not about noise.
 TEST(IntersectionRecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
   static auto spec = scenario::intersection<double, 150>(0);
+  const test::Record run = test::receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+}
+
+// T_adv = 0.5 s with the window fixed in world time: each re-solve is the
+// subgame of the last one, so the shifted plan is nearly its equilibrium
+// (with the relative window each re-solve is a new game; see README,
+// "Benchmarks"). After 5 re-solves the window is empty. Measured (601be07):
+// cold 183 iterations, all 200 converged, mean 2.2 (max 9); with the
+// relative window the same loop means 106 and this test fails.
+TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
+  static auto spec = scenario::intersection<double, 150>(5);
+  spec.anchor = WindowAnchor::absolute;
   const test::Record run = test::receding(spec);
   std::cout << "[          ] " << run << '\n';
   expect_no_failure(run);
