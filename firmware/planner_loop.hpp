@@ -121,11 +121,18 @@ class PlannerLoop {
   std::uint32_t last_solve_us() const { return last_solve_us_; }
 
  private:
+  // The solver polls expired() between iterations and calls service()
+  // every few steps inside them, so command ticks due during a solve wait
+  // for at most a few steps of it (not a whole iteration, ~15 ms on the M7).
+  // Ticks at or after the release time wait for the plan being staged.
   struct Deadline {
     PlannerLoop* loop;
-    bool expired() const {
+    void service() const {
       const hal::Micros now = loop->hal_->clock.now_us();
       loop->serve_ticks(now < loop->release_us_ ? now : loop->release_us_ - 1, false);
+    }
+    bool expired() const {
+      service();
       return loop->hal_->clock.now_us() >= loop->release_us_;
     }
   };

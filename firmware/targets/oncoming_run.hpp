@@ -78,6 +78,7 @@ class OncomingRun {
         .str(" infeasible=")
         .integer(c.infeasible_plans);
     line.str(" command_late=").integer(c.command_late);
+    line.str(" command_late_us_max=").integer(c.command_late_us_max);
     line.str(" solve_us_max=").integer(c.solve_us_max);
     console.write(line.str("\n").c_str());
     const bool in_control =

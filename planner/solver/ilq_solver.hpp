@@ -1,7 +1,8 @@
 #pragma once
 // ILQGames with an augmented Lagrangian (math.md §5-§7), on a caller-owned
 // Workspace. Anytime: the caller's deadline is polled before every iteration
-// and line-search trial, and the best iterate so far is always returned.
+// and line-search trial, and the best iterate so far is always returned
+// (planner/solver/deadline.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "planner/core/status.hpp"
 #include "planner/lq/lq_feedback_nash.hpp"
 #include "planner/solver/constraint_state.hpp"
+#include "planner/solver/deadline.hpp"
 #include "planner/solver/game_spec.hpp"
 #include "planner/solver/options.hpp"
 #include "planner/solver/step_models.hpp"
@@ -16,10 +18,6 @@
 #include "planner/solver/workspace.hpp"
 
 namespace vigil::planner {
-
-struct NoDeadline {
-  bool expired() const { return false; }
-};
 
 template <typename Spec, int MaxMerit = 64>
 class IlqSolver {
@@ -85,12 +83,13 @@ class IlqSolver {
   // into ws.candidate, keeping its stages (ws.stages) for the sweep if it is
   // accepted (accept_candidate). False when the rollout leaves the finite,
   // bounded region.
-  static bool rollout(const Spec& spec, WS& ws, const Trajectory<P>& ref, Scalar eta,
-                      Scalar bound) {
+  static bool rollout(const Spec& spec, WS& ws, const Trajectory<P>& ref, Scalar eta, Scalar bound,
+                      const ServiceHook& service) {
     Trajectory<P>& out = ws.candidate;
     ws.stages_match_solution = false;
     out.x[0] = spec.x0;
     for (int k = 0; k < K; ++k) {
+      service.at_step(k);
       out.u[k] = ref.u[k] - ws.gain[k].lazyProduct(out.x[k] - ref.x[k]) - eta * ws.alpha[k];
       joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr),
                  &ws.stages[k]);
@@ -107,7 +106,7 @@ class IlqSolver {
   // One backward sweep over ws.solution: linearise and quadraticise every
   // step, solve the LQ feedback Nash step into (ws.gain, ws.alpha), and
   // measure the merit (math.md §6.5) under the new gains.
-  static Sweep sweep_solution(const Spec& spec, WS& ws) {
+  static Sweep sweep_solution(const Spec& spec, WS& ws, const ServiceHook& service) {
     const Trajectory<P>& traj = ws.solution;
     quadraticise(spec, K, traj.x[K], static_cast<const typename P::Control*>(nullptr),
                  &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff);
@@ -120,6 +119,7 @@ class IlqSolver {
     typename P::State x_next;
     const bool reuse = ws.stages_match_solution && records_stages(spec);
     for (int k = K - 1; k >= 0; --k) {
+      service.at_step(k);
       if (reuse)
         joint_linearisation(spec, ws.stages[k], ws.lin);
       else
@@ -193,7 +193,8 @@ class IlqSolver {
   // iteration never came back from there.
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
-                           Scalar& merit0, Scalar violation, Scalar tol_x, bool polishing) {
+                           const ServiceHook& service, Scalar& merit0, Scalar violation,
+                           Scalar tol_x, bool polishing) {
     Stats& st = ws.stats;
     using Rows = std::array<Scalar, Spec::kMaxRows>;
     Scalar eta_cap = Scalar(1), last_change = Scalar(0);
@@ -213,7 +214,7 @@ class IlqSolver {
           if (deadline.expired()) return Inner::deadline;
           ws.damping = std::max(opt.damping_min, ws.damping * opt.damping_growth);
           ++st.damping_increases;
-          const Sweep again = sweep_solution(spec, ws);
+          const Sweep again = sweep_solution(spec, ws, service);
           if (!again.finite) return Inner::diverged;
           merit0 = again.merit;
         }
@@ -221,7 +222,7 @@ class IlqSolver {
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
           if (h > 0) ++st.backtracks;
           if (deadline.expired()) return Inner::deadline;
-          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound)) continue;
+          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, service)) continue;
           change = max_change(ws.candidate, ws.solution);
           if (change > opt.trust_radius) continue;
           candidate_violation =
@@ -247,7 +248,7 @@ class IlqSolver {
       st.last_change = change;
       st.last_step_scale = eta;
       violation = candidate_violation;
-      const Sweep next = sweep_solution(spec, ws);
+      const Sweep next = sweep_solution(spec, ws, service);
       if (!next.finite) return Inner::diverged;
       merit0 = next.merit;
       if (change < tol_x) return Inner::converged;
@@ -258,6 +259,7 @@ class IlqSolver {
   template <typename Deadline>
   static const Stats& run(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
                           bool warm) {
+    const ServiceHook service = service_hook(deadline);
     Stats& st = ws.stats;
     st = Stats{};
     st.warm_started = warm;
@@ -273,12 +275,12 @@ class IlqSolver {
     // metres (oncoming, T_adv = 2.5 s in SIL: a violation of 1,091 m, then
     // no step inside the trust region); such a strategy is no warm start.
     for (int k = 0; k < K; ++k) ws.alpha[k].setZero();
-    bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound);
+    bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
     if (warm && (!rolled || max_change(ws.candidate, ws.solution) > opt.trust_radius)) {
       st.warm_dropped = true;
       warm = false;
       cold_start(ws, opt);
-      rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound);
+      rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
     }
     if (!rolled) {
       st.status = SolveStatus::diverged;
@@ -305,14 +307,14 @@ class IlqSolver {
     for (int outer = 0;; ++outer) {
       if (violation <= opt.backoff_below) ws.backoff = opt.constraint_backoff;
       // The LQ step at the solution under this outer iteration's multipliers.
-      const Sweep start = sweep_solution(spec, ws);
+      const Sweep start = sweep_solution(spec, ws, service);
       if (!start.finite) {
         status = SolveStatus::diverged;
         break;
       }
       Scalar merit0 = start.merit;
       const Inner inner =
-          inner_solve(spec, ws, opt, deadline, merit0, violation, tol_inner, polishing);
+          inner_solve(spec, ws, opt, deadline, service, merit0, violation, tol_inner, polishing);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
       violation = v.max;  // multiplier updates leave the trajectory as it is
       keep_if_best(ws, v.max);

@@ -22,7 +22,7 @@ printf '%s\n%s\n' "$host" "$target" | awk -v tol="$tol" '
   END {
     bad = 0
     for (k in keys) {
-      if (k == "solve_us_max" || k == "command_late") continue  # timing differs by target
+      if (k == "solve_us_max" || k ~ /^command_late/) continue  # timing differs by target
       a = v[1, k]; b = v[2, k]
       if (k ~ /^(min_separation_m|ego_x|ego_y|ego_v)$/) {
         d = a - b; if (d < 0) d = -d

@@ -254,6 +254,33 @@ TEST(Deadline, ExpiringAfterNPollsStopsWithinNIterations) {
   EXPECT_EQ(st.iterations, needed);
 }
 
+// A deadline with service(): called every kServiceSteps steps of every
+// sweep and rollout (the firmware serves its command ticks there), and the
+// solve is the same to the bit as without it.
+struct ServicedDeadline {
+  long services = 0;
+  bool expired() const { return false; }
+  void service() { ++services; }
+};
+
+TEST(Deadline, ServiceIsCalledInsideIterationsAndChangesNothing) {
+  static Solver::WS plain;
+  const auto& st0 = Solver::solve(benign(), plain, SolverOptions<double>{});
+  ASSERT_EQ(st0.status, SolveStatus::converged);
+  auto& ws = workspace();
+  ServicedDeadline deadline;
+  const auto& st = Solver::solve(benign(), ws, SolverOptions<double>{}, deadline);
+  EXPECT_EQ(st.status, st0.status);
+  EXPECT_EQ(st.iterations, st0.iterations);
+  // At least one sweep of K steps per iteration, plus the rollouts.
+  EXPECT_GE(deadline.services, long(st.iterations) * (K / kServiceSteps));
+  for (int k = 0; k <= K; ++k) ASSERT_TRUE(ws.solution.x[k] == plain.solution.x[k]) << k;
+  for (int k = 0; k < K; ++k) {
+    ASSERT_TRUE(ws.solution.u[k] == plain.solution.u[k]) << k;
+    ASSERT_TRUE(ws.gain[k] == plain.gain[k]) << k;
+  }
+}
+
 TEST(Deadline, WarmResolveHonoursTheDeadlineToo) {
   auto& ws = workspace();
   Spec& spec = benign();
