@@ -57,8 +57,13 @@ class TextLine {
   }
 
  private:
+  // A full line drops what does not fit, but keeps its end of line, so the
+  // next line is never glued to it (a parser reads lines).
   void put(char c) {
-    if (len_ < kCapacity) buf_[len_++] = c;
+    if (len_ < kCapacity)
+      buf_[len_++] = c;
+    else if (c == '\n')
+      buf_[kCapacity - 1] = '\n';
   }
   char buf_[kCapacity + 1] = {};
   int len_ = 0;

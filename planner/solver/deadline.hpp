@@ -5,7 +5,7 @@
 // the solver calls every kServiceSteps steps of a backward sweep or a
 // rollout and which never ends the solve: the caller's own periodic work
 // (the firmware serves its command ticks there) then waits for a few steps
-// of a solve, not a whole iteration (~15 ms on a Cortex-M7).
+// of a solve, not a whole iteration (~13 ms on a Cortex-M7).
 #include <type_traits>
 #include <utility>
 

@@ -9,6 +9,9 @@ vigil_firmware_test(vigil-test-loop-modes loop_modes_test.cpp)
 # The executed plan's copy and what it gives back to a warm start.
 vigil_firmware_test(vigil-test-active-plan active_plan_test.cpp)
 
+# The targets' console lines, built without printf.
+vigil_firmware_test(vigil-test-text-line text_line_test.cpp)
+
 # 1,000 cycles under counting allocation hooks: zero after INIT.
 vigil_firmware_test(vigil-test-loop-no-heap loop_no_heap_test.cpp)
 target_link_libraries(vigil-test-loop-no-heap PRIVATE vigil_test_support)
