@@ -12,6 +12,19 @@
 namespace vigil::planner {
 namespace {
 
+// A cold solve that converges, then 200 re-solves that all converge,
+// honestly, in a tenth of the cold solve's iterations on average.
+template <typename Spec>
+void expect_every_resolve_converges_fast(Spec& spec) {
+  const test::Record run = test::receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+}
+
 // T_adv = 0, the three players cooperative. Measured (ec1e0ad): cold 147
 // iterations; all 200 re-solves converged, mean 4.2 iterations (max 24: the
 // pedestrian's and the left turner's passing steps enter the plan's first
@@ -21,13 +34,7 @@ namespace {
 // about the loop, not about noise.
 TEST(IntersectionRecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
   static auto spec = scenario::intersection<double, 150>(0);
-  const test::Record run = test::receding(spec);
-  std::cout << "[          ] " << run << '\n';
-  expect_no_failure(run);
-  ASSERT_EQ(run.cold_status, SolveStatus::converged);
-  EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
-  EXPECT_EQ(run.dishonest, 0);
-  EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+  expect_every_resolve_converges_fast(spec);
 }
 
 // T_adv = 0.5 s with the window fixed in world time: each re-solve is the
@@ -39,13 +46,7 @@ TEST(IntersectionRecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
 TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
   static auto spec = scenario::intersection<double, 150>(5);
   spec.anchor = WindowAnchor::absolute;
-  const test::Record run = test::receding(spec);
-  std::cout << "[          ] " << run << '\n';
-  expect_no_failure(run);
-  ASSERT_EQ(run.cold_status, SolveStatus::converged);
-  EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
-  EXPECT_EQ(run.dishonest, 0);
-  EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+  expect_every_resolve_converges_fast(spec);
 }
 
 }  // namespace
