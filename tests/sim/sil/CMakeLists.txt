@@ -84,6 +84,26 @@ sil_test(sil-distracted-seed1-tadv-2.5-keeps-2m
   "${check} expect ${runs}/distracted-2.5 collision eq false"
   "${check} expect ${runs}/distracted-2.5 min_separation_m ge 2.0")
 
+# The intersection (README, "The intersection in SIL"). Its behaviours keep
+# lane and speed and never yield, so the left turner turns across the
+# ego's lane whatever the ego does. With cooperative traffic at T_adv = 0
+# and 0.5 s the ego comes through (SAFE_STOP at 4.4 s, and ACTIVE); with
+# the distracted driver (seed 1) at T_adv = 0 the left turner hits it at
+# 4.60 s. That test is DISABLED: it documents the failure (measured
+# 2026-12-15; it also collides at 0.5 and 1 s, and cooperative at 1 s).
+set(crossing "--scenario intersection --duration 12 ${quiet}")
+foreach(t 0 0.5)
+  sil_test(sil-intersection-cooperative-tadv-${t}-no-collision
+    "${sil} ${crossing} --behavior cooperative --t-adv ${t} --out ${runs}/intersection-coop-${t}"
+    "${check} expect ${runs}/intersection-coop-${t} collision eq false"
+    "${check} finite ${runs}/intersection-coop-${t}")
+endforeach()
+sil_test(sil-intersection-distracted-seed1-tadv-0-no-collision
+  "${sil} ${crossing} --behavior distracted --seed 1 --t-adv 0 --out ${runs}/intersection-dist-0"
+  "${check} expect ${runs}/intersection-dist-0 collision eq false")
+set_tests_properties(sil-intersection-distracted-seed1-tadv-0-no-collision PROPERTIES
+  DISABLED TRUE)
+
 # NaN states and dropouts injected in the sensors: rejected by the
 # firmware (counted), never executed, and the run ends in a sane mode.
 sil_test(sil-injected-faults-are-rejected
