@@ -12,7 +12,8 @@ bool parse_behaviour(const std::string& text, Behaviour& out) {
   static const std::pair<const char*, Behaviour> table[] = {{"cooperative", Behaviour::cooperative},
                                                             {"distracted", Behaviour::distracted},
                                                             {"aggressive", Behaviour::aggressive},
-                                                            {"replay", Behaviour::replay}};
+                                                            {"replay", Behaviour::replay},
+                                                            {"yielding", Behaviour::yielding}};
   for (const auto& [name, b] : table)
     if (text == name) return out = b, true;
   return false;
@@ -28,6 +29,8 @@ const char* to_string(Behaviour b) {
       return "aggressive";
     case Behaviour::replay:
       return "replay";
+    case Behaviour::yielding:
+      return "yielding";
   }
   return "?";
 }
@@ -106,6 +109,14 @@ AgentTargets AgentController::targets(double t_s, const AgentView& self, double 
                                                                                         : -1.0;
         e.lateral_m -= side_of_ego * lapse_.offset_m * bump;
       }
+      break;
+    }
+    case Behaviour::yielding: {
+      const double dx = ego_x - self.x, dy = ego_y - self.y;
+      const bool ahead = dx * std::sin(self.theta) + dy * std::cos(self.theta) > 0.0;
+      const double d = std::hypot(dx, dy);
+      if (ahead)
+        speed = v_ref_ * std::clamp((d - kYieldStopM) / (kYieldFromM - kYieldStopM), 0.0, 1.0);
       break;
     }
     case Behaviour::cooperative:

@@ -12,10 +12,18 @@
 
 namespace vigil::sim {
 
-enum class Behaviour : std::uint8_t { cooperative, distracted, aggressive, replay };
+enum class Behaviour : std::uint8_t { cooperative, distracted, aggressive, replay, yielding };
 
 bool parse_behaviour(const std::string& text, Behaviour& out);
 const char* to_string(Behaviour b);
+
+// yielding (not in scenarios.md §4, which has no agent that gives way):
+// cooperative, but while the ego is ahead (within 90 degrees of its
+// heading) it slows linearly from v_ref at kYieldFromM to a stop at
+// kYieldStopM, centre to centre. What the game's cooperative phase assumes
+// of the others; at a crossing it is the driver that gives way.
+inline constexpr double kYieldFromM = 30.0;
+inline constexpr double kYieldStopM = 12.0;
 
 // A distracted driver's lapse: from start_s for duration_s it steers toward
 // the ego's side by up to offset_m, then recovers (drawn from the seed).

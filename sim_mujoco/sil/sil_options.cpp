@@ -31,7 +31,7 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
 const char* sil_usage() {
   return "usage: vigil-sil [--scenario oncoming|intersection | --scenario-file FILE.json] [--t-adv "
          "S]\n"
-         "                [--behavior cooperative|distracted|aggressive|replay]\n"
+         "                [--behavior cooperative|distracted|aggressive|replay|yielding]\n"
          "                [--seed N] [--duration S] [--telemetry [--domain N]] [--out DIR] "
          "[--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "

@@ -23,5 +23,11 @@ if(NOT VIGIL_SANITIZE)
   vigil_sim_test(vigil-test-sim-step-time step_time_test.cpp)
 endif()
 
+# The SIL agents' controllers on their own (where vigil-sil is built).
+if(TARGET vigil_sil)
+  vigil_test(vigil-test-sim-behaviours sim behaviours_test.cpp)
+  target_link_libraries(vigil-test-sim-behaviours PRIVATE vigil_sil)
+endif()
+
 # vigil-sil end to end.
 add_subdirectory(sil)
