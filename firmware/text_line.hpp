@@ -8,7 +8,7 @@ namespace vigil::firmware {
 
 class TextLine {
  public:
-  static constexpr int kCapacity = 320;  // the longest line, the target's result, is ~240
+  static constexpr int kCapacity = 320;  // the longest line, the target's result, is 213
 
   TextLine& str(const char* s) {
     while (*s != '\0') put(*s++);

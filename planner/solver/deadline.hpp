@@ -37,8 +37,8 @@ struct HasService<D, std::void_t<decltype(std::declval<D&>().service())>> : std:
 template <typename Deadline>
 ServiceHook service_hook(Deadline& deadline) {
   if constexpr (HasService<Deadline>::value) {
-    using D = std::remove_const_t<Deadline>;
-    return {[](void* d) { static_cast<Deadline*>(d)->service(); }, const_cast<D*>(&deadline)};
+    return {[](void* d) { static_cast<Deadline*>(d)->service(); },
+            const_cast<void*>(static_cast<const void*>(&deadline))};
   } else {
     (void)deadline;
     return {};

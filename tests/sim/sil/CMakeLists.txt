@@ -84,9 +84,9 @@ sil_test(sil-distracted-seed1-tadv-2.5-keeps-2m
   "${check} expect ${runs}/distracted-2.5 collision eq false"
   "${check} expect ${runs}/distracted-2.5 min_separation_m ge 2.0")
 
-# The intersection (README, "The intersection in SIL"). Its behaviours keep
-# lane and speed and never yield, so the left turner turns across the
-# ego's lane whatever the ego does. With cooperative traffic at T_adv = 0
+# The intersection (README, "The intersection in SIL"). The ego's weave
+# (the equilibria's, grown in closed loop) meets a left turner that keeps
+# lane and speed and never yields. With cooperative traffic at T_adv = 0
 # and 0.5 s the ego comes through (SAFE_STOP at 4.4 s, and ACTIVE); with
 # the distracted driver (seed 1) at T_adv = 0 the left turner hits it at
 # 4.60 s. That test is DISABLED: it documents the failure (measured
