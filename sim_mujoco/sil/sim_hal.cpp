@@ -33,7 +33,11 @@ void SimDriver::step() {
     double x[6] = {0, 0, 0, 0, 0, 0};
     int dim = 0;
     truth(a, x, dim);
-    const AgentView view{x[0], x[1], x[2], x[3], dim == 6 ? x[4] : 0.0, dim == 6};
+    AgentView view{x[0], x[1], x[2], x[3], dim == 6 ? x[4] : 0.0, dim == 6};
+    if (view.is_car) {
+      view.wheelbase_m = world_.wheelbase_m(a);
+      view.max_steer_rad = world_.steer_limit_rad(a);
+    }
     const AgentTargets t = controllers_[std::size_t(a - 1)].targets(t_s, view, ego[0], ego[1]);
     if (view.is_car)
       world_.set_car_targets(a, t.steer_or_rate, t.speed_m_s);

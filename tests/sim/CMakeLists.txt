@@ -27,6 +27,8 @@ endif()
 if(TARGET vigil_sil)
   vigil_test(vigil-test-sim-behaviours sim behaviours_test.cpp)
   target_link_libraries(vigil-test-sim-behaviours PRIVATE vigil_sil)
+  vigil_test(vigil-test-sim-lane-bends sim lane_bends_test.cpp)
+  target_link_libraries(vigil-test-sim-lane-bends PRIVATE vigil_sil)
 endif()
 
 # vigil-sil end to end.
