@@ -53,6 +53,7 @@ pid_t spawn(const std::string& exe, const SilOptions& o, const Job& j) {
                                    "--quiet"};
   if (!o.models_dir.empty()) args.insert(args.end(), {"--models", o.models_dir});
   if (!o.replay_file.empty()) args.insert(args.end(), {"--replay", o.replay_file});
+  if (o.compute_scale > 0) args.insert(args.end(), {"--compute-scale", fmt(o.compute_scale, 3)});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

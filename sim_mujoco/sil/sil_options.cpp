@@ -36,6 +36,7 @@ const char* sil_usage() {
          "[--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
+         "                [--compute-scale F]\n"
          "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list "
          "0,1,2.5,4]\n"
          "                [--behaviors distracted,aggressive]\n"
@@ -139,6 +140,9 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       if (!number(value, 1, 10000, v) || v != std::floor(v))
         return need("a whole number in [1, 10000]");
       o.campaign_seeds = int(v);
+    } else if (flag == "--compute-scale") {
+      if (!number(value, 0.01, 1000, v)) return need("a factor in [0.01, 1000]");
+      o.compute_scale = v;
     } else if (flag == "--jobs") {
       if (!number(value, 1, 256, v) || v != std::floor(v))
         return need("a whole number in [1, 256]");

@@ -21,6 +21,9 @@ struct SilOptions {
   long domain = -1;  // DDS domain of --telemetry; < 0: VIGIL_DDS_DOMAIN or CYCLONEDDS_URI's
   bool plots = true;
   bool quiet = false;
+  // > 0: the loop's computation takes this many times its wall time in
+  // simulated time (LockstepClock, paced); 0: lockstep, repeatable.
+  double compute_scale = 0;
   std::string out_dir = "build/sil";
   std::string replay_file;
   std::string models_dir;  // default: the source tree's sim_mujoco/models

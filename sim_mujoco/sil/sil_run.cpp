@@ -109,7 +109,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
                              o.behaviour == Behaviour::replay ? &replay : nullptr);
   }
   SimDriver driver(*world, std::move(controllers));
-  LockstepClock clock(driver);
+  hal::posix::PosixClock stopwatch;
+  LockstepClock clock(driver, &stopwatch, o.compute_scale);
   SimStates states(driver, o.sensors);
   SimActuator actuator(driver);
   const int cycles = int(std::lround(o.duration_s / double(spec.dt_s)));
@@ -118,8 +119,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   if (o.telemetry && !link.open("vigil-sil", o.domain)) return 2;
   hal::TeeTelemetry tee(telemetry, link.sink());
   hal::SoftwareWatchdog watchdog(clock, 200000);
-  hal::posix::PosixClock stopwatch;
-  const firmware::Hal hal{clock, states, actuator, tee, watchdog, &stopwatch};
+  // Paced, solves are timed on the simulated clock: what the ECU would take.
+  const firmware::Hal hal{clock, states,   actuator,
+                          tee,   watchdog, clock.paced() ? nullptr : &stopwatch};
 
   // Metrics at every physics step.
   const planner::Polyline<double> ego_lane = in_double(spec.lanes[0]);
@@ -220,6 +222,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   if (!o.scenario_file.empty()) summary["scenario_file"] = o.scenario_file;
   summary["t_adv_s"] = o.t_adv_s;
   summary["behavior"] = to_string(o.behaviour);
+  summary["compute_scale"] = o.compute_scale;
   summary["seed"] = o.seed;
   summary["duration_s"] = o.duration_s;
   summary["collision"] = m.collision;

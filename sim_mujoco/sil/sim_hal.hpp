@@ -2,6 +2,7 @@
 // The HAL over a MuJoCo world (architecture.md: the simulator stands behind
 // the same HAL as the hardware). The simulator owns time: sleeping steps the
 // physics, so a SIL run is faster than real time and repeats bit for bit.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -36,6 +37,7 @@ class SimDriver {
   SimDriver(World& world, std::vector<AgentController> controllers);
   void step();
   hal::Micros time_us() const { return steps_ * step_us_; }
+  hal::Micros step_us() const { return step_us_; }
   World& world() { return world_; }
   const World& world() const { return world_; }
 
@@ -65,16 +67,47 @@ class SimDriver {
   hal::Micros step_us_;
 };
 
+// Lockstep: sleeping steps the physics, and the loop's computation takes no
+// simulated time, so a run repeats bit for bit and no solve meets its
+// deadline. Paced (a wall clock and compute_scale > 0): computation takes
+// simulated time too. Between sleeps, now_us() is the time of the last
+// wake-up plus compute_scale x the wall time since, and the world is
+// stepped to its last physics step not after it: the other agents move on while the loop
+// computes, deadlines fall, and command ticks served during a solve are
+// applied when they are served. compute_scale 1 is this machine in real
+// time, larger a slower ECU. The wall time spent stepping the world is not
+// counted as computation. Not repeatable: it follows the machine's speed.
 class LockstepClock final : public hal::Clock {
  public:
-  explicit LockstepClock(SimDriver& driver) : driver_(driver) {}
-  hal::Micros now_us() const override { return driver_.time_us(); }
+  explicit LockstepClock(SimDriver& driver, const hal::Clock* wall = nullptr,
+                         double compute_scale = 0)
+      : driver_(driver), wall_(compute_scale > 0 ? wall : nullptr), scale_(compute_scale) {}
+  hal::Micros now_us() const override { return wall_ != nullptr ? catch_up() : driver_.time_us(); }
   void sleep_until_us(hal::Micros t_us) override {
     while (driver_.time_us() < t_us) driver_.step();
+    if (wall_ != nullptr) {
+      woke_sim_us_ = driver_.time_us();
+      woke_wall_us_ = wall_->now_us();
+    }
   }
+  bool paced() const { return wall_ != nullptr; }
 
  private:
+  // The time to the microsecond; the world at its last physics step not after it.
+  hal::Micros catch_up() const {
+    const hal::Micros start = wall_->now_us();
+    const hal::Micros due =
+        woke_sim_us_ + hal::Micros(scale_ * double(start - woke_wall_us_) + 0.5);
+    if (driver_.time_us() + driver_.step_us() > due) return std::max(due, driver_.time_us());
+    while (driver_.time_us() + driver_.step_us() <= due) driver_.step();
+    woke_wall_us_ += wall_->now_us() - start;
+    return due;
+  }
+
   SimDriver& driver_;
+  const hal::Clock* wall_;
+  double scale_;
+  mutable hal::Micros woke_sim_us_ = 0, woke_wall_us_ = 0;
 };
 
 class SimStates final : public hal::VehicleStateSource {

@@ -29,6 +29,8 @@ if(TARGET vigil_sil)
   target_link_libraries(vigil-test-sim-behaviours PRIVATE vigil_sil)
   vigil_test(vigil-test-sim-lane-bends sim lane_bends_test.cpp)
   target_link_libraries(vigil-test-sim-lane-bends PRIVATE vigil_sil)
+  vigil_test(vigil-test-sim-paced-clock sim paced_clock_test.cpp)
+  target_link_libraries(vigil-test-sim-paced-clock PRIVATE vigil_sil)
 endif()
 
 # vigil-sil end to end.

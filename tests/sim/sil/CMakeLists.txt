@@ -104,6 +104,20 @@ endforeach()
 set_tests_properties(sil-intersection-cooperative-seed1-tadv-0-no-collision PROPERTIES
   DISABLED TRUE)
 
+# The paced clock (--compute-scale): computation takes simulated time, so
+# solves meet their deadline as on a target. In lockstep no solve overruns;
+# paced at 100 x this machine's time (an ECU far slower than this one) the
+# oncoming warm re-solves (1-2 ms here) overrun their 60 ms, and the loop
+# goes on with its best plans and fallbacks. Wall-time dependent, so only
+# what any load keeps true is asserted.
+sil_test(sil-paced-clock-makes-deadlines-fall
+  "${sil} --behavior cooperative --t-adv 0 --duration 6 ${quiet} --out ${runs}/lockstep-6s"
+  "${check} expect ${runs}/lockstep-6s overruns eq 0"
+  "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 100 ${quiet} --out ${runs}/paced-6s"
+  "${check} expect ${runs}/paced-6s overruns ge 1"
+  "${check} expect ${runs}/paced-6s compute_scale eq 100"
+  "${check} finite ${runs}/paced-6s")
+
 # NaN states and dropouts injected in the sensors: rejected by the
 # firmware (counted), never executed, and the run ends in a sane mode.
 sil_test(sil-injected-faults-are-rejected
@@ -142,6 +156,7 @@ set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
 foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
              "--behavior replay|needs --replay FILE.csv"
              "--t-adv 20|expected seconds in \\[0, 15\\]"
+             "--compute-scale 0|expected a factor in \\[0.01, 1000\\]"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
