@@ -150,6 +150,8 @@ class PlannerLoop {
     last_separation_m_ = Scalar(0);
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
+    stopping_ = false;
+    stop_steer_rad_ = 0.0;
   }
 
   // The actuators' limits: a plan asking for more is clipped and counted.
@@ -363,9 +365,13 @@ class PlannerLoop {
         mode_changed(before, hal::Mode::safe_stop, t);
       }
     }
-    if (modes_.mode() == hal::Mode::safe_stop)
-      c = safe_stop_command(spec_.lanes[0], last_ego_, cfg_.safe_stop_decel_m_s2,
+    if (modes_.mode() == hal::Mode::safe_stop) {
+      if (!stopping_) stop_steer_rad_ = last_ego_[4];
+      stopping_ = true;
+      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, cfg_.safe_stop_decel_m_s2,
                             cfg_.safe_stop_jerk_m_s3);
+      stop_steer_rad_ += c.steer_rate_rad_s * double(cfg_.command_period_us) * 1e-6;
+    }
     c.stamp_us = t;
     hal_->actuator.write(c);
     return true;
@@ -470,6 +476,8 @@ class PlannerLoop {
   hal::TrajectoryFrame plan_frame_{};
   hal::StatesFrame states_frame_{};
   double last_ego_[6] = {0, 0, 0, 0, 0, 0};
+  bool stopping_ = false;        // SAFE_STOP's commands have begun
+  double stop_steer_rad_ = 0.0;  // the steering angle SAFE_STOP commands now
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);
 };
 

@@ -6,15 +6,21 @@
 
 namespace vigil::firmware {
 
+// steer_rad is the steering angle this manoeuvre commands now: the last
+// command's angle moved on by its rate (the caller keeps it), the measured
+// angle on the first tick. Steering toward the lane from the measured angle
+// instead would re-anchor every command on a servo that lags it, and the
+// wheels would barely move (the SIL car left its lane by 2.6 m that way).
 template <typename Lane>
-hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double decel_max_m_s2,
-                               double jerk_max_m_s3) {
+hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double steer_rad,
+                               double decel_max_m_s2, double jerk_max_m_s3) {
   // x = (p_x, p_y, theta, v, phi, a)
   planner::control::LaneKeepingGains g;
   g.max_jerk_m_s3 = jerk_max_m_s3;
   const planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
-  const double v = x[3], phi = x[4], a = x[5];
-  const planner::control::CarCommand steer = planner::control::keep_lane_car(e, v, phi, a, v, g);
+  const double v = x[3], a = x[5];
+  const planner::control::CarCommand steer =
+      planner::control::keep_lane_car(e, v, steer_rad, a, v, g);
   // Brake at -decel until the speed left equals what is lost while the
   // deceleration is released at the jerk limit (a^2 / 2 j_max), then release,
   // so the car stops as a reaches 0 instead of reversing. The margin covers
@@ -31,7 +37,7 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;
   c.jerk_m_s3 = jerk;
-  c.steer_rad = phi;
+  c.steer_rad = steer_rad;
   c.accel_m_s2 = a_target;
   c.safe_stop = true;
   return c;

@@ -17,6 +17,9 @@
        planner's limit (scenarios.md), so the car reaches |phi| <= 0.6.
      - Tyres are spheres (one contact point under the wheel centre, smooth
        rolling, no torque about the steering axis); cylinders are for looks.
+       A sphere sticks out 0.25 m beyond the body's side, which no tyre
+       does, so tyres touch the road only (contype 2 against the road's
+       conaffinity; road.xml) and cars meet body to body.
      - MuJoCo 2.2.2: no implicitfast, no joint actuatorfrcrange, so drive
        force is clipped on the actuator (forcerange), damping is on joints
        (which Euler integrates implicitly).
@@ -39,14 +42,14 @@
       <body name="{prefix}wheel_rl" pos="0 0.8 0">
         <joint name="{prefix}spin_rl" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="{prefix}tyre_rl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="{prefix}tyre_rl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="{prefix}rim_rl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
       <body name="{prefix}wheel_rr" pos="0 -0.8 0">
         <joint name="{prefix}spin_rr" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="{prefix}tyre_rr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="{prefix}tyre_rr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="{prefix}rim_rr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
@@ -62,7 +65,7 @@
         <body name="{prefix}wheel_fl">
           <joint name="{prefix}spin_fl" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="{prefix}tyre_fl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="{prefix}tyre_fl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="{prefix}rim_fl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>
@@ -73,7 +76,7 @@
         <body name="{prefix}wheel_fr">
           <joint name="{prefix}spin_fr" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="{prefix}tyre_fr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="{prefix}tyre_fr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="{prefix}rim_fr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>

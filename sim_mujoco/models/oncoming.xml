@@ -19,7 +19,7 @@
   </asset>
   <worldbody>
     <light name="sun" directional="true" pos="0 0 100" dir="0.3 0.2 -1"/>
-    <geom name="road" type="plane" size="1000 1000 0.1" material="asphalt" condim="3" friction="1 0 0" solref="0.035 1"/>
+    <geom name="road" type="plane" size="1000 1000 0.1" material="asphalt" contype="0" conaffinity="3" condim="3" friction="1 0 0" solref="0.035 1"/>
   </worldbody>
   <!-- car.xml, car 'ego' -->
 
@@ -36,14 +36,14 @@
       <body name="ego_wheel_rl" pos="0 0.8 0">
         <joint name="ego_spin_rl" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="ego_tyre_rl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="ego_tyre_rl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="ego_rim_rl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
       <body name="ego_wheel_rr" pos="0 -0.8 0">
         <joint name="ego_spin_rr" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="ego_tyre_rr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="ego_tyre_rr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="ego_rim_rr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
@@ -59,7 +59,7 @@
         <body name="ego_wheel_fl">
           <joint name="ego_spin_fl" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="ego_tyre_fl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="ego_tyre_fl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="ego_rim_fl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>
@@ -70,7 +70,7 @@
         <body name="ego_wheel_fr">
           <joint name="ego_spin_fr" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="ego_tyre_fr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="ego_tyre_fr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="ego_rim_fr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>
@@ -120,14 +120,14 @@
       <body name="oncoming_wheel_rl" pos="0 0.8 0">
         <joint name="oncoming_spin_rl" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="oncoming_tyre_rl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="oncoming_tyre_rl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="oncoming_rim_rl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
       <body name="oncoming_wheel_rr" pos="0 -0.8 0">
         <joint name="oncoming_spin_rr" type="hinge" axis="0 1 0"/>
         <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-        <geom name="oncoming_tyre_rr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+        <geom name="oncoming_tyre_rr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
         <geom name="oncoming_rim_rr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
               contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
       </body>
@@ -143,7 +143,7 @@
         <body name="oncoming_wheel_fl">
           <joint name="oncoming_spin_fl" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="oncoming_tyre_fl" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="oncoming_tyre_fl" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="oncoming_rim_fl" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>
@@ -154,7 +154,7 @@
         <body name="oncoming_wheel_fr">
           <joint name="oncoming_spin_fr" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="20" diaginertia="0.6125 1.225 0.6125"/>
-          <geom name="oncoming_tyre_fr" type="sphere" size="0.35" group="3" condim="3" friction="1 0 0" solref="0.035 1"/>
+          <geom name="oncoming_tyre_fr" type="sphere" size="0.35" group="3" contype="2" conaffinity="0" condim="3" friction="1 0 0" solref="0.035 1"/>
           <geom name="oncoming_rim_fr" type="cylinder" size="0.35 0.11" zaxis="0 1 0"
                 contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
         </body>

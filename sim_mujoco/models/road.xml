@@ -17,7 +17,9 @@
      - solref 0.035 s on the road and the tyres (MuJoCo mixes the two, so
        both say the same): softer than the default 0.02 s, like a tyre's
        give, so a sudden steering step unloads a wheel less often; the car
-       still has no suspension (see car.xml). -->
+       still has no suspension (see car.xml);
+     - contype 0, conaffinity 3: the tyres (contype 2) and the bodies
+       (contype 1) rest on it; the road itself collides with nothing. -->
 <mujoco>
   <compiler angle="radian" autolimits="true"/>
   <option cone="elliptic" impratio="10"/>
@@ -33,6 +35,6 @@
   </asset>
   <worldbody>
     <light name="sun" directional="true" pos="0 0 100" dir="0.3 0.2 -1"/>
-    <geom name="road" type="plane" size="1000 1000 0.1" material="asphalt" condim="3" friction="1 0 0" solref="0.035 1"/>
+    <geom name="road" type="plane" size="1000 1000 0.1" material="asphalt" contype="0" conaffinity="3" condim="3" friction="1 0 0" solref="0.035 1"/>
   </worldbody>
 </mujoco>

@@ -48,15 +48,20 @@ struct AgentTargets {
 struct AgentView {
   double x, y, theta, v, phi;  // phi = 0 for pedestrians
   bool is_car;
-  double wheelbase_m = 4.0;       // cars: for the steering into a bend
-  double max_steer_rad = 0.6;     // cars: the simulated car's bicycle limit
+  double wheelbase_m = 4.0;    // cars: for the steering into a bend
+  double max_steer_rad = 0.6;  // cars: the simulated car's bicycle limit
 };
 
 class AgentController {
  public:
   AgentController(Behaviour b, const planner::Polyline<double>& lane, double v_ref_m_s, Lapse lapse,
                   const std::vector<ReplaySample>* replay)
-      : behaviour_(b), lane_(lane), bends_(lane), v_ref_(v_ref_m_s), lapse_(lapse), replay_(replay) {}
+      : behaviour_(b),
+        lane_(lane),
+        bends_(lane),
+        v_ref_(v_ref_m_s),
+        lapse_(lapse),
+        replay_(replay) {}
 
   AgentTargets targets(double t_s, const AgentView& self, double ego_x, double ego_y) const;
 

@@ -1,5 +1,7 @@
 #include "sim_mujoco/sil/campaign.hpp"
 
+#include "sim_mujoco/sil/sil_metrics.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -105,7 +107,7 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
   // Aggregate: one row per (behaviour, T_adv).
   json all = json::array();
   struct Row {
-    int runs = 0, collisions = 0, safe_stops = 0;
+    int runs = 0, collisions = 0, rammed = 0, safe_stops = 0;
     std::vector<double> sep, progress, jerk, lat, solve_p99;
   };
   std::map<std::pair<int, double>, Row> rows;
@@ -118,6 +120,8 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
     Row& r = rows[{int(j.behaviour), j.t_adv_s}];
     ++r.runs;
     r.collisions += s["collision"].get<bool>() ? 1 : 0;
+    r.rammed +=
+        s["collision"].get<bool>() && s["ego_speed_at_collision_m_s"].get<double>() <= kStandingM_S;
     r.safe_stops += s["final_mode"].get<std::string>() == "SAFE_STOP" ? 1 : 0;
     r.sep.push_back(s["min_separation_m"]);
     r.progress.push_back(s["progress_m"]);
@@ -133,16 +137,18 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
     return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
   };
   std::printf(
-      "| behaviour | T_adv (s) | runs | collisions | ended in SAFE_STOP | min sep. median (m) | "
+      "| behaviour | T_adv (s) | runs | collisions | of them the ego standing | ended in SAFE_STOP "
+      "| "
+      "min sep. median (m) | "
       "min sep. worst (m) | progress median (m) | peak jerk median (m/s^3) | "
       "peak lat. acc. median (m/s^2) | solve p99 median (ms) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [key, r] : rows)
     std::printf(
-        "| %s | %.1f | %d | %d (%.0f %%) | %d | %.2f | %.2f | %.1f | %.2f | %.2f | %.2f |\n",
+        "| %s | %.1f | %d | %d (%.0f %%) | %d | %d | %.2f | %.2f | %.1f | %.2f | %.2f | %.2f |\n",
         to_string(Behaviour(key.first)), key.second, r.runs, r.collisions,
-        100.0 * r.collisions / std::max(1, r.runs), r.safe_stops, median(r.sep), minimum(r.sep),
-        median(r.progress), median(r.jerk), median(r.lat), median(r.solve_p99));
+        100.0 * r.collisions / std::max(1, r.runs), r.rammed, r.safe_stops, median(r.sep),
+        minimum(r.sep), median(r.progress), median(r.jerk), median(r.lat), median(r.solve_p99));
   std::filesystem::create_directories(o.out_dir);
   std::ofstream(o.out_dir + "/campaign.json") << all.dump(1) << '\n';
   if (o.plots) {

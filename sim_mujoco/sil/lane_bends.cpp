@@ -23,8 +23,8 @@ double LaneBends::arc_length_m(double x_m, double y_m) const {
   double best_d2 = 1e300, best_s = 0;
   for (int k = 0; k + 1 < lane_.count; ++k) {
     const Eigen::Vector2d a = lane_.points[k], ab = lane_.points[k + 1] - a;
-    const double t = std::clamp(((x_m - a(0)) * ab(0) + (y_m - a(1)) * ab(1)) / ab.squaredNorm(),
-                                0.0, 1.0);
+    const double t =
+        std::clamp(((x_m - a(0)) * ab(0) + (y_m - a(1)) * ab(1)) / ab.squaredNorm(), 0.0, 1.0);
     const double qx = a(0) + t * ab(0) - x_m, qy = a(1) + t * ab(1) - y_m;
     if (qx * qx + qy * qy < best_d2) {
       best_d2 = qx * qx + qy * qy;

@@ -1,6 +1,7 @@
 #pragma once
 // What a SIL run is judged by, sampled at every physics step: contact
-// (footprints overlapping), separation, lane departures, comfort.
+// (MuJoCo contacts between two cars, or their footprints overlapping),
+// separation, lane departures, comfort.
 #include <cmath>
 #include <vector>
 
@@ -22,9 +23,16 @@ double point_to_box_m(const double car[3], double px, double py, const Footprint
 // Arc length of the nearest point on the polyline (m).
 double arc_length_m(const planner::Polyline<double>& lane, double px, double py);
 
+// At or below this the ego counts as standing (m/s): a SAFE_STOP that has
+// stopped creeps at a few cm/s while the controller holds it.
+inline constexpr double kStandingM_S = 0.2;
+
 struct RunMetrics {
   bool collision = false;
   double collision_time_s = -1;
+  // |v| of the ego at the step before the first contact (0 without one):
+  // whether the ego drove into the other or stood while the other drove into it.
+  double ego_speed_at_collision_m_s = 0;
   // Between reference points (a car's rear axle, as the planner's proximity rows),
   // ego to the nearest agent: head-on, the bodies touch at about 8.6 m.
   double min_separation_m = 1e30;

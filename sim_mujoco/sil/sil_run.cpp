@@ -128,6 +128,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   RunMetrics m;
   m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
   const Footprint car;
+  double ego_speed_before_m_s = 0;  // at the previous physics step
   driver.add_observer([&] {
     double ego[6];
     world->car_state(0, ego);
@@ -138,13 +139,16 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       int dim = 0;
       driver.truth(a, x, dim);
       sep = std::min(sep, std::hypot(x[0] - ego[0], x[1] - ego[1]));
-      const bool hit =
-          dim == 6 ? boxes_overlap(ego, x, car) : point_to_box_m(ego, x[0], x[1], car) < 0.3;
+      const bool hit = dim == 6 ? boxes_overlap(ego, x, car) || world->cars_touch(0, a)
+                                : point_to_box_m(ego, x[0], x[1], car) < 0.3;
       if (hit && !m.collision) {
         m.collision = true;
         m.collision_time_s = t_s;
+        // The step's contact impulse is already in this step's speed.
+        m.ego_speed_at_collision_m_s = std::fabs(ego_speed_before_m_s);
       }
     }
+    ego_speed_before_m_s = ego[3];
     m.separation_m.push_back(sep);
     if (sep < m.min_separation_m) {
       m.min_separation_m = sep;
@@ -227,6 +231,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["duration_s"] = o.duration_s;
   summary["collision"] = m.collision;
   summary["collision_time_s"] = m.collision_time_s;
+  summary["ego_speed_at_collision_m_s"] = m.ego_speed_at_collision_m_s;
   summary["min_separation_m"] = m.min_separation_m;
   summary["min_separation_time_s"] = m.min_separation_time_s;
   summary["lane_departures"] = m.lane_departures;

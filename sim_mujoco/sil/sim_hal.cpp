@@ -46,13 +46,17 @@ void SimDriver::step() {
   }
   // The ego's low-level controller: steering along the commanded rate from
   // the planned angle; speed from integrating the commanded acceleration,
-  // pulled gently toward the measured speed so it cannot wind up.
+  // pulled toward the measured speed so it cannot wind up, and led by
+  // acceleration x the speed servo's lag: without the lead the servo's
+  // error is what the pull leaves (0.3 m/s), and a 3 m/s^2 stop in lane
+  // brakes at 0.6 m/s^2.
   if (started_) {
     const double since_s = t_s - double(command_.stamp_us) * 1e-6;
     const double steer = command_.steer_rad + command_.steer_rate_rad_s * since_s;
     const double accel = command_.accel_m_s2 + command_.jerk_m_s3 * since_s;
     speed_target_m_s_ += accel * dt_s + 0.02 * (ego[3] - speed_target_m_s_);
-    world_.set_car_targets(0, steer, speed_target_m_s_ < 0 ? 0 : speed_target_m_s_);
+    const double lead = speed_target_m_s_ + accel * world_.drive_lag_s(0);
+    world_.set_car_targets(0, steer, lead < 0 ? 0 : lead);
   } else {
     world_.set_car_targets(0, 0.0, speed_target_m_s_);  // before engagement: hold speed
   }

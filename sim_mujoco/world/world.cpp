@@ -22,6 +22,17 @@ const std::string& World::car_name(int i) const { return cars_[i].name; }
 const std::string& World::pedestrian_name(int i) const { return peds_[i].name; }
 double World::steer_limit_rad(int i) const { return cars_[i].steer_limit_rad; }
 double World::wheelbase_m(int i) const { return cars_[i].wheelbase_m; }
+double World::drive_lag_s(int i) const { return cars_[i].drive_lag_s; }
+
+bool World::cars_touch(int i, int j) const {
+  const int a = cars_[i].body, b = cars_[j].body;
+  for (int k = 0; k < d_->ncon; ++k) {
+    const int r1 = m_->body_rootid[m_->geom_bodyid[d_->contact[k].geom1]];
+    const int r2 = m_->body_rootid[m_->geom_bodyid[d_->contact[k].geom2]];
+    if ((r1 == a && r2 == b) || (r1 == b && r2 == a)) return true;
+  }
+  return false;
+}
 const mjModel* World::model() const { return m_; }
 const mjData* World::data() const { return d_; }
 

@@ -47,6 +47,13 @@ class World {
   // wheelbase (4.0 m), as the compiled model has them.
   double steer_limit_rad(int i) const;
   double wheelbase_m(int i) const;
+  // Time constant (s) of car i's speed servo: a speed target held this far
+  // ahead of the tread speed gives an acceleration of 1 m/s^2 per m/s.
+  double drive_lag_s(int i) const;
+  // Whether any geom of car i touches any geom of car j in the last step's
+  // contacts (bodies, tyres): physical contact, which the wheels make
+  // before the body boxes overlap.
+  bool cars_touch(int i, int j) const;
 
   // bicycle6 state of car i (0 <= i < cars()): p = rear-axle midpoint,
   // theta continuous (unwrapped across steps, not folded to +-pi), v the
@@ -78,6 +85,8 @@ class World {
     double tyre_radius_m;
     double wheelbase_m, half_track_m;  // knuckle positions in the chassis frame
     double steer_limit_rad;            // bicycle angle at the inner knuckle's stop
+    double drive_lag_s;                // speed servo: effective mass / the drives' kv
+    int body;                          // the chassis (the root of every geom of the car)
     double theta0_rad, theta_rad;      // continuous heading: initial, last step
     double speed_m_s;                  // forward speed after the last step
     double accel_m_s2;                 // its change over the last step / dt

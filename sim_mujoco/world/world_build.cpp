@@ -127,6 +127,17 @@ bool World::find_bodies(std::string& error) {
       for (int k = 0; k < 2; ++k) c.steer_qpos[k] = m_->jnt_qposadr[steer[k]];
       for (int k = 0; k < 4; ++k) c.spin_qvel[k] = m_->jnt_dofadr[spin[k]];
       c.tyre_radius_m = m_->geom_size[3 * tyre];
+      // Tread force per wheel is kv (target - r omega) (gear = r), so the
+      // speed obeys M_eff v' = sum kv (target - v), M_eff counting the
+      // wheels' spin inertia as I / r^2.
+      double mass_kg = m_->body_subtreemass[b];
+      for (int k = 0; k < 4; ++k)
+        mass_kg +=
+            m_->body_inertia[3 * m_->jnt_bodyid[spin[k]] + 1] / (c.tyre_radius_m * c.tyre_radius_m);
+      const double kv = m_->actuator_gainprm[mjNGAIN * c.drive_act[0]] +
+                        m_->actuator_gainprm[mjNGAIN * c.drive_act[1]];
+      c.drive_lag_s = mass_kg / kv;
+      c.body = b;
       // Knuckle positions in the chassis frame (the rear axle's midpoint).
       const int knuckle = m_->jnt_bodyid[steer[0]];
       c.wheelbase_m = m_->body_pos[3 * knuckle];

@@ -35,13 +35,13 @@ TEST(LaneBends, TheLeftTurnIsTakenSlowlyAndSteeredLeft) {
   const double corner = bends.arc_length_m(-9.0, 14.0);
   EXPECT_LT(bends.curvature_1_m(corner), -0.1);  // left, radius under 10 m
   double total_turn = 0;
-  for (double s = corner - 30; s < corner + 30; s += 0.01) total_turn += 0.01 * bends.curvature_1_m(s);
+  for (double s = corner - 30; s < corner + 30; s += 0.01)
+    total_turn += 0.01 * bends.curvature_1_m(s);
   EXPECT_NEAR(total_turn, -3.141592653589793 / 2, 0.02);
   // In the bend, at most sqrt(a_lat R); 40 m before it, v_ref again.
   const double in_bend = bends.speed_cap_m_s(corner, 8.95);
   EXPECT_LT(in_bend, 5.0);
-  EXPECT_NEAR(in_bend, std::sqrt(kLateralAccelM_S2 / std::fabs(bends.curvature_1_m(corner))),
-              0.5);
+  EXPECT_NEAR(in_bend, std::sqrt(kLateralAccelM_S2 / std::fabs(bends.curvature_1_m(corner))), 0.5);
   EXPECT_EQ(bends.speed_cap_m_s(corner - 40, 8.95), 8.95);
   // Braking toward it at kBrakeM_S2: the cap falls as the bend nears.
   EXPECT_LT(bends.speed_cap_m_s(corner - 10, 8.95), bends.speed_cap_m_s(corner - 15, 8.95));

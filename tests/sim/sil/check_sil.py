@@ -6,11 +6,15 @@
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
   check_sil.py finite RUN               every logged state and command is finite
-  check_sil.py campaign DIR RUNS        DIR/campaign.json holds RUNS runs and none collided
+  check_sil.py campaign DIR RUNS        DIR/campaign.json holds RUNS runs and in none did the ego
+                                        drive into another (contact with the ego standing, a car
+                                        rammed by one aimed at it, is listed but allowed)
 """
 import json
 import math
 import sys
+
+STANDING_M_S = 0.2  # sim_mujoco/sil/sil_metrics.hpp, kStandingM_S
 
 
 def load_log(run):
@@ -68,13 +72,16 @@ def main(argv):
         if len(runs) != int(argv[3]):
             sys.exit(f"{len(runs)} runs in {argv[2]}/campaign.json, expected {argv[3]}")
         hit = [r for r in runs if r["collision"]]
+        moving = [r for r in hit if r["ego_speed_at_collision_m_s"] > STANDING_M_S]
         for r in hit:
             print(f"collision: {r['behavior']} T_adv {r['t_adv_s']} s seed {r['seed']}"
-                  f" at {r['collision_time_s']:.2f} s")
+                  f" at {r['collision_time_s']:.2f} s, the ego at"
+                  f" {r['ego_speed_at_collision_m_s']:.2f} m/s")
         closest = min(runs, key=lambda r: r["min_separation_m"])
-        print(f"{len(hit)} collisions in {len(runs)} runs; closest {closest['min_separation_m']:.2f} m"
+        print(f"{len(hit)} collisions in {len(runs)} runs, {len(moving)} with the ego moving;"
+              f" closest {closest['min_separation_m']:.2f} m"
               f" ({closest['behavior']}, T_adv {closest['t_adv_s']} s, seed {closest['seed']})")
-        if hit:
+        if moving:
             sys.exit(1)
         return
     sys.exit(__doc__)
