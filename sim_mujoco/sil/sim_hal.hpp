@@ -81,7 +81,13 @@ class LockstepClock final : public hal::Clock {
  public:
   explicit LockstepClock(SimDriver& driver, const hal::Clock* wall = nullptr,
                          double compute_scale = 0)
-      : driver_(driver), wall_(compute_scale > 0 ? wall : nullptr), scale_(compute_scale) {}
+      : driver_(driver), wall_(compute_scale > 0 ? wall : nullptr), scale_(compute_scale) {
+    // Computation before the first sleep (INIT) counts from here.
+    if (wall_ != nullptr) {
+      woke_sim_us_ = driver_.time_us();
+      woke_wall_us_ = wall_->now_us();
+    }
+  }
   hal::Micros now_us() const override { return wall_ != nullptr ? catch_up() : driver_.time_us(); }
   void sleep_until_us(hal::Micros t_us) override {
     while (driver_.time_us() < t_us) driver_.step();

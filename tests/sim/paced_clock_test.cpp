@@ -37,6 +37,16 @@ TEST(PacedClock, ComputationTakesScaledSimulatedTime) {
   EXPECT_EQ(driver.time_us(), 144000u) << "the world at its last 2 ms step before";
 }
 
+TEST(PacedClock, ComputationBeforeTheFirstSleepCountsFromConstruction) {
+  auto world = test::one_car_world(0, 0);
+  SimDriver driver(*world, {});
+  HandWall wall;  // 5 s on the wall clock already
+  LockstepClock clock(driver, &wall, 10.0);
+  EXPECT_EQ(clock.now_us(), 0u);
+  wall.t += 2000;
+  EXPECT_EQ(clock.now_us(), 20000u);
+}
+
 TEST(PacedClock, LockstepComputationTakesNoTime) {
   auto world = test::one_car_world(0, 0);
   SimDriver driver(*world, {});
