@@ -137,10 +137,9 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
     return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
   };
   std::printf(
-      "| behaviour | T_adv (s) | runs | collisions | of them the ego standing | ended in SAFE_STOP "
-      "| "
-      "min sep. median (m) | "
-      "min sep. worst (m) | progress median (m) | peak jerk median (m/s^3) | "
+      "| behaviour | T_adv (s) | runs | collisions | of them the ego standing | "
+      "ended in SAFE_STOP | min sep. median (m) | min sep. worst (m) | progress median (m) | peak "
+      "jerk median (m/s^3) | "
       "peak lat. acc. median (m/s^2) | solve p99 median (ms) |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [key, r] : rows)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/control/lane_keeping.hpp"
+#include "sim_mujoco/sil/sil_metrics.hpp"
 
 namespace vigil::sim {
 
@@ -17,21 +18,11 @@ LaneBends::LaneBends(const planner::Polyline<double>& lane) : lane_(lane) {
     heading_before = heading;
     s += d.norm();
   }
+  for (int k = 1; k + 1 < lane.count; ++k) vertex_kappa_1_m_[k] = curvature_1_m(vertex_s_m_[k]);
 }
 
 double LaneBends::arc_length_m(double x_m, double y_m) const {
-  double best_d2 = 1e300, best_s = 0;
-  for (int k = 0; k + 1 < lane_.count; ++k) {
-    const Eigen::Vector2d a = lane_.points[k], ab = lane_.points[k + 1] - a;
-    const double t =
-        std::clamp(((x_m - a(0)) * ab(0) + (y_m - a(1)) * ab(1)) / ab.squaredNorm(), 0.0, 1.0);
-    const double qx = a(0) + t * ab(0) - x_m, qy = a(1) + t * ab(1) - y_m;
-    if (qx * qx + qy * qy < best_d2) {
-      best_d2 = qx * qx + qy * qy;
-      best_s = vertex_s_m_[k] + t * ab.norm();
-    }
-  }
-  return best_s;
+  return sim::arc_length_m(lane_, x_m, y_m);
 }
 
 double LaneBends::curvature_1_m(double s_m) const {
@@ -45,7 +36,7 @@ double LaneBends::speed_cap_m_s(double s_m, double v_ref_m_s) const {
   double cap = v_ref_m_s;
   for (int k = 1; k + 1 < lane_.count; ++k) {
     const double end = vertex_s_m_[k] + 0.5 * kBendSpreadM;
-    const double kappa = std::fabs(curvature_1_m(vertex_s_m_[k]));
+    const double kappa = std::fabs(vertex_kappa_1_m_[k]);
     if (s_m > end || kappa <= 0) continue;  // behind, or no bend
     const double v_turn = std::sqrt(kLateralAccelM_S2 / kappa);
     const double to_bend = std::max(0.0, vertex_s_m_[k] - 0.5 * kBendSpreadM - s_m);

@@ -31,6 +31,7 @@ class LaneBends {
   planner::Polyline<double> lane_;
   double vertex_s_m_[planner::Polyline<double>::kMaxPoints] = {};
   double turn_rad_[planner::Polyline<double>::kMaxPoints] = {};  // heading change at each vertex
+  double vertex_kappa_1_m_[planner::Polyline<double>::kMaxPoints] = {};  // curvature there
 };
 
 }  // namespace vigil::sim

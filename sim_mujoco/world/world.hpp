@@ -50,9 +50,8 @@ class World {
   // Time constant (s) of car i's speed servo: a speed target held this far
   // ahead of the tread speed gives an acceleration of 1 m/s^2 per m/s.
   double drive_lag_s(int i) const;
-  // Whether any geom of car i touches any geom of car j in the last step's
-  // contacts (bodies, tyres): physical contact, which the wheels make
-  // before the body boxes overlap.
+  // Whether a geom of car i touches a geom of car j in the last step's
+  // contacts: physical contact, body to body (tyres touch only the road).
   bool cars_touch(int i, int j) const;
 
   // bicycle6 state of car i (0 <= i < cars()): p = rear-axle midpoint,
