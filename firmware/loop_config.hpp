@@ -30,9 +30,13 @@ struct LoopConfig {
   double max_steer_rate_rad_s = 1.0;
   double max_jerk_m_s3 = 10.0;
 
-  // Minimal-risk manoeuvre: brake in lane, bounded deceleration and jerk.
+  // Minimal-risk manoeuvre: brake in lane, bounded deceleration and jerk,
+  // and stop this far from the lane's centre line on the side away from the
+  // nearest other road user (0: on the centre line). It must be inside the
+  // ego's lane row (init refuses it otherwise).
   double safe_stop_decel_m_s2 = 3.0;
   double safe_stop_jerk_m_s3 = 2.0;
+  double safe_stop_offset_m = 1.5;
 
   // Physical envelope of a believable measured state.
   double max_abs_position_m = 1e5;
@@ -47,7 +51,8 @@ enum class ConfigError : std::uint8_t {
   zero_period,
   command_not_divisor,
   budget_too_long,
-  bad_bound
+  bad_bound,
+  stop_offset_outside_lane
 };
 
 // The replan period must be a whole number of planner steps (the warm start
@@ -63,7 +68,7 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
       !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
-      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0))
+      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || !(c.safe_stop_offset_m >= 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }
@@ -80,6 +85,8 @@ constexpr const char* to_string(ConfigError e) {
       return "solve budget leaves no command period in the cycle";
     case ConfigError::bad_bound:
       return "a bound is not positive";
+    case ConfigError::stop_offset_outside_lane:
+      return "the safe stop's offset is not inside the ego's lane bound";
   }
   return "?";
 }

@@ -57,6 +57,12 @@ class PlannerLoop {
     config_error_ = check(cfg, double(spec.dt_s));
     if (config_error_ != ConfigError::none) return InitError::config;
     if (planner::validate(spec) != planner::InputError::none) return InitError::spec;
+    for (int r = 0; r < spec.num_rows; ++r)
+      if (spec.rows[r].kind == planner::RowKind::lane && spec.rows[r].owner == 0 &&
+          !(cfg.safe_stop_offset_m < double(spec.rows[r].bound))) {
+        config_error_ = ConfigError::stop_offset_outside_lane;
+        return InitError::config;
+      }
     step_us_ = hal::Micros(double(spec.dt_s) * 1e6 + 0.5);
     opt_.max_iterations = cfg.max_iterations;
     modes_ = ModeMachine(cfg.max_fallback_cycles);
@@ -150,8 +156,8 @@ class PlannerLoop {
     last_separation_m_ = Scalar(0);
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
-    stopping_ = false;
-    stop_steer_rad_ = 0.0;
+    stopping_ = stop_side_chosen_ = false;
+    stop_steer_rad_ = stop_lateral_m_ = 0.0;
   }
 
   // The actuators' limits: a plan asking for more is clipped and counted.
@@ -368,13 +374,37 @@ class PlannerLoop {
     if (modes_.mode() == hal::Mode::safe_stop) {
       if (!stopping_) stop_steer_rad_ = last_ego_[4];
       stopping_ = true;
-      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, cfg_.safe_stop_decel_m_s2,
-                            cfg_.safe_stop_jerk_m_s3);
+      if (!stop_side_chosen_ && have_state) {
+        stop_lateral_m_ = stop_side(z);
+        stop_side_chosen_ = true;
+      }
+      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, stop_lateral_m_,
+                            cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
       stop_steer_rad_ += c.steer_rate_rad_s * double(cfg_.command_period_us) * 1e-6;
     }
     c.stamp_us = t;
     hal_->actuator.write(c);
     return true;
+  }
+
+  // Chosen once, from the first trusted measurement in SAFE_STOP (until
+  // then the car stops on the centre line), so it does not weave when the
+  // nearest road user changes sides.
+  double stop_side(const typename P::State& x) const {
+    if (P::N < 2 || cfg_.safe_stop_offset_m == 0.0) return 0.0;
+    int nearest = 1;
+    Scalar best = Scalar(1e30);
+    for (int i = 1; i < P::N; ++i) {
+      const int o = P::state_offset[i];
+      const Scalar d = (x.template segment<2>(o) - x.template segment<2>(0)).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
+    }
+    const int o = P::state_offset[nearest];
+    return stop_lateral_target_m(spec_.lanes[0], last_ego_, double(x(o)), double(x(o + 1)),
+                                 cfg_.safe_stop_offset_m);
   }
 
   void update_separation(const typename P::State& x) {
@@ -478,6 +508,8 @@ class PlannerLoop {
   double last_ego_[6] = {0, 0, 0, 0, 0, 0};
   bool stopping_ = false;        // SAFE_STOP's commands have begun
   double stop_steer_rad_ = 0.0;  // the steering angle SAFE_STOP commands now
+  bool stop_side_chosen_ = false;
+  double stop_lateral_m_ = 0.0;  // where across its lane SAFE_STOP stops (left +)
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);
 };
 

@@ -1,6 +1,7 @@
 #pragma once
-// The minimal-risk manoeuvre: hold the lane, brake to a stop at no more than
-// decel_max with no more than jerk_max, then hold still.
+// The minimal-risk manoeuvre: brake to a stop at no more than decel_max with
+// no more than jerk_max, then hold still, steering meanwhile toward a line
+// lateral_target_m from the lane's centre (positive: left of it).
 #include "hal/actuator.hpp"
 #include "planner/control/lane_keeping.hpp"
 
@@ -13,11 +14,18 @@ namespace vigil::firmware {
 // wheels would barely move (the SIL car left its lane by 2.6 m that way).
 template <typename Lane>
 hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double steer_rad,
-                               double decel_max_m_s2, double jerk_max_m_s3) {
+                               double lateral_target_m, double decel_max_m_s2,
+                               double jerk_max_m_s3) {
   // x = (p_x, p_y, theta, v, phi, a)
   planner::control::LaneKeepingGains g;
   g.max_jerk_m_s3 = jerk_max_m_s3;
-  const planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
+  // Stiffer than the keeper's cruising gains, so the car reaches its line
+  // in the few metres a stop takes; the heading gain keeps the damping
+  // ratio of the lateral loop near 0.7 at any speed (1.8 / (2 sqrt(0.4 L))).
+  g.lateral_rad_per_m = 0.4;
+  g.heading = 1.8;
+  planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
+  e.lateral_m -= lateral_target_m;
   const double v = x[3], a = x[5];
   const planner::control::CarCommand steer =
       planner::control::keep_lane_car(e, v, steer_rad, a, v, g);
@@ -41,6 +49,19 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   c.accel_m_s2 = a_target;
   c.safe_stop = true;
   return c;
+}
+
+// Where the manoeuvre stops across its lane: offset_m from the centre line,
+// on the side away from the other road user nearest the ego (whose position
+// is (other_x_m, other_y_m)): a car standing at its lane's far edge leaves
+// more room to one that drifts across. It moves across only while it still
+// rolls: about 0.5 m in a stop from 3 m/s.
+template <typename Lane>
+double stop_lateral_target_m(const Lane& ego_lane, const double (&x)[6], double other_x_m,
+                             double other_y_m, double offset_m) {
+  const double ego = planner::control::lane_error(ego_lane, x[0], x[1], x[2]).lateral_m;
+  const double other = planner::control::lane_error(ego_lane, other_x_m, other_y_m, x[2]).lateral_m;
+  return other > ego ? -offset_m : offset_m;
 }
 
 }  // namespace vigil::firmware

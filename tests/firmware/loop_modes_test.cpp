@@ -79,7 +79,7 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{Fault::out_of_range, hal::RejectReason::out_of_range},
                       std::pair{Fault::read_fails, hal::RejectReason::read_failed}));
 
-TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesInLane) {
+TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesAwayFromTheOtherCar) {
   Rig rig;
   firmware::LoopConfig cfg;
   ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
@@ -101,7 +101,11 @@ TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesInLane) {
   EXPECT_LT(x(3), 0.05) << "not stopped";
   EXPECT_GT(x(3), -0.05) << "reversing";
   EXPECT_GE(x(5), -cfg.safe_stop_decel_m_s2 - 1e-6);
-  EXPECT_NEAR(x(0), 1.5, 0.5) << "left the lane";
+  // The oncoming car is in the lane to the left (x = -1.5): the stop ends
+  // right of the centre line (x = 1.5), inside the lane bound of 2.5 m. From
+  // 3 m/s the car stops within about 4 m, in which it moves 0.49 m across.
+  EXPECT_GT(x(0), 1.5 + 0.3) << "did not pull away from the other car";
+  EXPECT_LT(x(0), 1.5 + cfg.safe_stop_offset_m) << "past its stopping line";
 }
 
 TEST(PlannerLoop, ReadyWithoutAnyUsablePlanGoesToSafeStop) {
@@ -262,6 +266,13 @@ TEST(PlannerLoop, BadConfigurationIsRefused) {
   cfg.solve_budget_us = 95000;  // leaves less than a command period
   EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
   EXPECT_EQ(rig.loop().config_error(), firmware::ConfigError::budget_too_long);
+  cfg = {};
+  cfg.safe_stop_offset_m = 2.5;  // the ego's lane row allows 2.5 m: not inside it
+  EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
+  EXPECT_EQ(rig.loop().config_error(), firmware::ConfigError::stop_offset_outside_lane);
+  cfg.safe_stop_offset_m = -0.1;
+  EXPECT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::config);
+  EXPECT_EQ(rig.loop().config_error(), firmware::ConfigError::bad_bound);
   rig.cycles(3);  // a refused loop does nothing
   EXPECT_EQ(rig.actuator.count, 0u);
   EXPECT_EQ(rig.loop().counters().cycles, 0u);

@@ -103,9 +103,10 @@ sil_test(sil-distracted-seed1-tadv-2.5-stands-in-lane
 
 # The intersection (README, "The intersection in SIL"), 12 s, seed 1. At
 # T_adv = 1 s the ego comes through, with cooperative and with distracted
-# traffic. At 0 and 0.5 s it runs into the left turner at 2.5-4.1 m/s,
-# stopping in lane too late (SAFE_STOP at 4.4 s); the cooperative T_adv = 0
-# test is DISABLED: it documents the failure (2026-12-16).
+# traffic. At 0 and 0.5 s it stops too late (SAFE_STOP at 4.4 s): with
+# cooperative traffic at 0 s it clears the left turner (5.29 m) since the
+# stop pulls away from it across the lane; with distracted traffic, and at
+# 0.5 s, it still runs into it at 2.3-4.1 m/s (untested, README).
 set(crossing "--scenario intersection --duration 12 ${quiet}")
 foreach(run cooperative:1 distracted:1 cooperative:0)
   string(REPLACE ":" ";" parts ${run})
@@ -116,8 +117,6 @@ foreach(run cooperative:1 distracted:1 cooperative:0)
     "${check} expect ${runs}/intersection-${b}-${t} collision eq false"
     "${check} finite ${runs}/intersection-${b}-${t}")
 endforeach()
-set_tests_properties(sil-intersection-cooperative-seed1-tadv-0-no-collision PROPERTIES
-  DISABLED TRUE)
 
 # The paced clock (--compute-scale): computation takes simulated time, so
 # solves meet their deadline as on a target. In lockstep no solve overruns;
