@@ -12,3 +12,8 @@ target_link_libraries(vigil-robustness PRIVATE vigil_planner vigil::prebuilt vig
 # previous one (where a game stops having a plan the solver finds); a table.
 add_executable(vigil-continuation continuation.cpp)
 target_link_libraries(vigil-continuation PRIVATE vigil_planner vigil::prebuilt vigil_warnings)
+
+# vigil-starts: one game solved from a grid of first strategies (the ego
+# braking, steering aside) instead of the cold start; a table.
+add_executable(vigil-starts starts.cpp)
+target_link_libraries(vigil-starts PRIVATE vigil_planner vigil::prebuilt vigil_warnings)

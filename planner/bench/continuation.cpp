@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "own_rows.hpp"
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
@@ -22,20 +23,6 @@ struct Settings {
   const char* game = "oncoming";
   double from_s = 0.0, to_s = 2.5, step_s = 0.1;
 };
-
-// The ego's own rows (lane, speed, steering) at their worst over steps 1..K:
-// a plan that keeps them is one the ego's car can drive, whatever the
-// coupling rows say.
-template <typename Spec, typename Traj>
-double ego_own_violation(const Spec& spec, const Traj& traj) {
-  std::array<typename Spec::Scalar, Spec::kMaxRows> row_max{};
-  max_violation(spec, traj, 1, &row_max);
-  double worst = -1e300;
-  for (int r = 0; r < spec.num_rows; ++r)
-    if (spec.rows[r].owner == 0 && spec.rows[r].kind != RowKind::proximity && row_max[r] > worst)
-      worst = double(row_max[r]);
-  return worst;
-}
 
 template <typename Stats, typename Spec, typename WS>
 void print_solve(const Stats& st, const Spec& spec, const WS& ws) {
