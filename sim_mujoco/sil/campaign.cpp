@@ -81,6 +81,7 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   int failures = 0;
+  const bool tty = isatty(STDERR_FILENO) != 0;
   while (done < jobs.size()) {
     while (int(running.size()) < parallel && next < jobs.size()) {
       const pid_t pid = spawn(self_exe, o, jobs[next]);
@@ -95,14 +96,16 @@ int run_campaign(const SilOptions& o, const std::string& self_exe, const std::st
     if (pid < 0) break;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       ++failures;
-      std::fprintf(stderr, "\nvigil-sil: run %s failed (status %d)\n",
+      std::fprintf(stderr, "%svigil-sil: run %s failed (status %d)\n", tty ? "\n" : "",
                    jobs[running[pid]].dir.c_str(), status);
     }
     running.erase(pid);
     ++done;
-    std::fprintf(stderr, "\rvigil-sil --campaign: %zu/%zu runs done", done, jobs.size());
+    // On a terminal one line, rewritten; into a file or a pipe, a line each.
+    std::fprintf(stderr, "%svigil-sil --campaign: %zu/%zu runs done%s", tty ? "\r" : "", done,
+                 jobs.size(), tty ? "" : "\n");
   }
-  std::fprintf(stderr, "\n");
+  if (tty) std::fprintf(stderr, "\n");
 
   // Aggregate: one row per (behaviour, T_adv).
   json all = json::array();

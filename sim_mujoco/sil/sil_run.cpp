@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include <unistd.h>
+
 #include "firmware/planner_loop.hpp"
 #include "hal/dds/telemetry_link.hpp"
 #include "hal/posix/posix_clock.hpp"
@@ -182,6 +184,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   const double s_start = arc_length_m(ego_lane, ego0[0], ego0[1]);
   std::vector<double> solve_ms;
   const auto wall_start = std::chrono::steady_clock::now();
+  const bool tty = isatty(STDERR_FILENO) != 0;
   for (int c = 0; c < cycles; ++c) {
     loop.run_cycle();
     const auto& st = loop.last_stats();
@@ -207,14 +210,15 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
     log << line.dump() << '\n';
     if (!o.quiet && (c + 1) % 10 == 0) {
-      std::fprintf(stderr, "\rvigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s",
-                   double(clock.now_us()) * 1e-6, o.duration_s, hal::to_string(loop.mode()),
-                   m.min_separation_m, loop.last_solve_us() * 1e-3,
-                   m.collision ? " COLLISION" : "");
+      // On a terminal one line, rewritten; into a file or a pipe, a line each.
+      std::fprintf(stderr, "%svigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s%s",
+                   tty ? "\r" : "", double(clock.now_us()) * 1e-6, o.duration_s,
+                   hal::to_string(loop.mode()), m.min_separation_m, loop.last_solve_us() * 1e-3,
+                   m.collision ? " COLLISION" : "", tty ? "" : "\n");
       std::fflush(stderr);
     }
   }
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (!o.quiet && tty) std::fprintf(stderr, "\n");
   link.close(loop.counters());
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

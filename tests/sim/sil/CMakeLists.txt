@@ -21,6 +21,13 @@ endfunction()
 # Closed-loop runs take minutes under the sanitizers; like the planner's
 # whole-game tests they run only where VIGIL_LONG_TESTS is on (host-release).
 if(VIGIL_LONG_TESTS)
+# Progress into a file (CI logs, campaign logs) is a line per update, not
+# one line rewritten with carriage returns: 2 s of run, 2 updates.
+sil_test(sil-progress-into-a-file-is-a-line-each
+  "${sil} --duration 2 --no-plots --out ${runs}/progress 2> ${runs}/progress.err"
+  "test $(grep -c '^vigil-sil: t=' ${runs}/progress.err) -eq 2"
+  "! grep -q \"$(printf '\\r')\" ${runs}/progress.err")
+
 # Same seed, noise, latency and dropouts: the same log, line for line.
 set(noisy "--behavior distracted --seed 7 --duration 8 --noise-m 0.05 --latency-s 0.02 --dropout-rate 0.02")
 sil_test(sil-lockstep-is-repeatable
