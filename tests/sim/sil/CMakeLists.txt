@@ -24,6 +24,7 @@ if(VIGIL_LONG_TESTS)
 # Progress into a file (CI logs, campaign logs) is a line per update, not
 # one line rewritten with carriage returns: 2 s of run, 2 updates.
 sil_test(sil-progress-into-a-file-is-a-line-each
+  "mkdir -p ${runs}"
   "${sil} --duration 2 --no-plots --out ${runs}/progress 2> ${runs}/progress.err"
   "test $(grep -c '^vigil-sil: t=' ${runs}/progress.err) -eq 2"
   "! grep -q \"$(printf '\\r')\" ${runs}/progress.err")
