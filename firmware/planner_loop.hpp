@@ -5,6 +5,7 @@
 // this object, which targets place in static storage.
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "firmware/active_plan.hpp"
 #include "firmware/input_validation.hpp"
@@ -392,29 +393,32 @@ class PlannerLoop {
   // nearest road user changes sides.
   double stop_side(const typename P::State& x) const {
     if (P::N < 2 || cfg_.safe_stop_offset_m == 0.0) return 0.0;
-    int nearest = 1;
-    Scalar best = Scalar(1e30);
-    for (int i = 1; i < P::N; ++i) {
-      const int o = P::state_offset[i];
-      const Scalar d = (x.template segment<2>(o) - x.template segment<2>(0)).squaredNorm();
-      if (d < best) {
-        best = d;
-        nearest = i;
-      }
-    }
-    const int o = P::state_offset[nearest];
+    Scalar d2;
+    const int o = P::state_offset[nearest_other(x, d2)];
     return stop_lateral_target_m(spec_.lanes[0], last_ego_, double(x(o)), double(x(o + 1)),
                                  cfg_.safe_stop_offset_m);
   }
 
-  void update_separation(const typename P::State& x) {
-    Scalar best = Scalar(1e30);
+  // The other player nearest the ego and its squared distance (m^2; the
+  // largest Scalar when there is none).
+  static int nearest_other(const typename P::State& x, Scalar& d2) {
+    int nearest = 1;
+    d2 = std::numeric_limits<Scalar>::max();
     for (int i = 1; i < P::N; ++i) {
       const int o = P::state_offset[i];
-      const Scalar d =
-          std::sqrt((x(0) - x(o)) * (x(0) - x(o)) + (x(1) - x(o + 1)) * (x(1) - x(o + 1)));
-      if (d < best) best = d;
+      const Scalar d = (x.template segment<2>(o) - x.template segment<2>(0)).squaredNorm();
+      if (d < d2) {
+        d2 = d;
+        nearest = i;
+      }
     }
+    return nearest;
+  }
+
+  void update_separation(const typename P::State& x) {
+    Scalar d2;
+    nearest_other(x, d2);
+    const Scalar best = std::sqrt(d2);
     last_separation_m_ = best;
     if (best < min_separation_m_) min_separation_m_ = best;
   }

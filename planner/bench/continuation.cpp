@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "bench_args.hpp"
 #include "own_rows.hpp"
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
@@ -92,19 +93,12 @@ void walk(Spec (*make)(int), const Settings& s) {
   }
 }
 
-bool parse_seconds(const char* text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text, &end);
-  return *end == '\0' && out >= 0.0;
-}
-
 bool parse(int argc, char** argv, Settings& s) {
   for (int a = 1; a < argc; ++a) {
     const bool has_value = a + 1 < argc;
     if (std::strcmp(argv[a], "--scenario") == 0 && has_value) {
       s.game = argv[++a];
-      if (std::strcmp(s.game, "oncoming") != 0 && std::strcmp(s.game, "intersection") != 0)
-        return false;
+      if (!known_game(s.game)) return false;
     } else if (std::strcmp(argv[a], "--walk") == 0 && has_value) {
       const char* what = argv[++a];
       if (std::strcmp(what, "adversarial-weight") == 0)
@@ -112,15 +106,15 @@ bool parse(int argc, char** argv, Settings& s) {
       else if (std::strcmp(what, "t-adv") != 0)
         return false;
     } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value) {
-      if (!parse_seconds(argv[++a], s.t_adv_s) || s.t_adv_s > 15.0) return false;
+      if (!parse_nonnegative(argv[++a], s.t_adv_s) || s.t_adv_s > 15.0) return false;
     } else if (std::strcmp(argv[a], "--from") == 0 && has_value) {
-      if (!parse_seconds(argv[++a], s.from)) return false;
+      if (!parse_nonnegative(argv[++a], s.from)) return false;
       s.from_given = true;
     } else if (std::strcmp(argv[a], "--to") == 0 && has_value) {
-      if (!parse_seconds(argv[++a], s.to)) return false;
+      if (!parse_nonnegative(argv[++a], s.to)) return false;
       s.to_given = true;
     } else if (std::strcmp(argv[a], "--step") == 0 && has_value) {
-      if (!parse_seconds(argv[++a], s.step)) return false;
+      if (!parse_nonnegative(argv[++a], s.step)) return false;
       s.step_given = true;
     } else if (std::strcmp(argv[a], "--restart") == 0) {
       s.restart = true;

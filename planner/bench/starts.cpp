@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "bench_args.hpp"
 #include "own_rows.hpp"
 #include "planner/control/lane_keeping.hpp"
 #include "planner/prebuilt/kernels.hpp"
@@ -104,12 +105,9 @@ bool parse(int argc, char** argv, Settings& s) {
     const bool has_value = a + 1 < argc;
     if (std::strcmp(argv[a], "--scenario") == 0 && has_value) {
       s.game = argv[++a];
-      if (std::strcmp(s.game, "oncoming") != 0 && std::strcmp(s.game, "intersection") != 0)
-        return false;
+      if (!known_game(s.game)) return false;
     } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value) {
-      char* end = nullptr;
-      s.t_adv_s = std::strtod(argv[++a], &end);
-      if (*end != '\0' || !(s.t_adv_s >= 0.0 && s.t_adv_s <= 15.0)) return false;
+      if (!parse_nonnegative(argv[++a], s.t_adv_s) || s.t_adv_s > 15.0) return false;
     } else {
       return false;
     }
