@@ -15,12 +15,128 @@ namespace vigil::planner {
 template <typename P>
 struct LqStepResult {
   bool regularised = false;  // S was near-singular and got a diagonal shift
+  bool decoupled = false;    // solved player by player (lq_decoupled_step)
 };
 
+// Whether M (n x n) is exactly zero outside the players' diagonal blocks.
+template <typename P, typename Mat>
+bool is_block_diagonal(const Mat& M) {
+  using Scalar = typename P::Scalar;
+  bool zero = true;
+  static_for<P::N>([&](auto I) {
+    constexpr int oi = P::state_offset[I], ni = P::state_dim[I], after = P::n - oi - ni;
+    if constexpr (oi > 0)
+      zero = zero && (M.template block<ni, oi>(oi, 0).array() == Scalar(0)).all();
+    if constexpr (after > 0)
+      zero = zero && (M.template block<ni, after>(oi, oi + ni).array() == Scalar(0)).all();
+  });
+  return zero;
+}
+
+// Player i's value function on block j, from the block-diagonal strategy:
+// F_j = A_j - b_j P_jj, beta_j = -b_j alpha_j,
+//   zeta_i[j] = F_j'(zeta_i[j] + Z_i[j,j] beta_j) + l_i[j] (+ P_ii'(R_ii alpha_i - r_i), j = i)
+//   Z_i[j,j]  = F_j' Z_i[j,j] F_j + Q_i[j,j]                (+ P_ii' R_ii P_ii, j = i)
+template <typename P, int i, int j>
+void decoupled_block_update(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                            ValueFunctions<P>& V, const Gain<P>& gain,
+                            const Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int oj = P::state_offset[j], cj = P::control_offset[j];
+  constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+  const auto& bj = std::get<j>(lin.B);
+  const auto Pj = gain.template block<mj, nj>(cj, oj);
+  const Eigen::Matrix<Scalar, nj, nj> F = std::get<j>(lin.A) - bj.lazyProduct(Pj);
+  const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
+  auto Z = V.Z[i].template block<nj, nj>(oj, oj);
+  auto zeta = V.zeta[i].template segment<nj>(oj);
+  const Eigen::Matrix<Scalar, nj, 1> carried = zeta + Z.lazyProduct(beta);
+  Eigen::Matrix<Scalar, nj, 1> zeta_k =
+      F.transpose().lazyProduct(carried) + quad.l[i].template segment<nj>(oj);
+  const Eigen::Matrix<Scalar, nj, nj> ZF = Z.lazyProduct(F);
+  Eigen::Matrix<Scalar, nj, nj> Z_k =
+      F.transpose().lazyProduct(ZF) + quad.Q[i].template block<nj, nj>(oj, oj);
+  if constexpr (j == i) {
+    const auto Ri = quad.R.template segment<mj>(cj);
+    const Eigen::Matrix<Scalar, mj, 1> own =
+        Ri.cwiseProduct(alpha.template segment<mj>(cj)) - quad.r.template segment<mj>(cj);
+    zeta_k += Pj.transpose().lazyProduct(own);
+    const Eigen::Matrix<Scalar, mj, nj> RP = Ri.asDiagonal() * Pj;
+    Z_k += Pj.transpose().lazyProduct(RP);
+  }
+  zeta = zeta_k;
+  for (int c = 0; c < nj; ++c)  // the upper triangle, mirrored, as the coupled step
+    for (int r = 0; r <= c; ++r) Z(r, c) = Z(c, r) = Z_k(r, c);
+}
+
+// The step where no cost term couples two players, at this step or any
+// later one: every Q_i and every Z_i' is block diagonal. Then S, P and F
+// are block diagonal, each Z_i stays so, and every block is its own small
+// problem: about N sum_j n_j^3 work instead of N n^3 (3 k flops against
+// 49 k in the intersection, whose last ~80 steps are like this once the
+// players have parted). The result equals the coupled step's up to
+// rounding (test LqNash.DecoupledStepMatchesTheCoupledOne); the
+// conditioning check is per player. False, with nothing written to V,
+// when a player's S_ii is near-singular: the coupled step then regularises.
+template <typename P>
+bool lq_decoupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                       ValueFunctions<P>& V, Gain<P>& gain,
+                       Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int N = P::N;
+  bool well_posed = true;
+  gain.setZero();
+  static_for<N>([&](auto I) {
+    constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+    constexpr int ni = P::state_dim[i], mi = P::control_dim[i];
+    const auto& bi = std::get<i>(lin.B);
+    const Eigen::Matrix<Scalar, mi, ni> btZ =
+        bi.transpose().lazyProduct(V.Z[i].template block<ni, ni>(oi, oi));
+    Eigen::Matrix<Scalar, mi, mi> S = btZ.lazyProduct(bi);
+    S.diagonal() += quad.R.template segment<mi>(ci);
+    Eigen::Matrix<Scalar, mi, ni + 1> X;
+    X.template leftCols<ni>() = btZ.lazyProduct(std::get<i>(lin.A));
+    X.col(ni) = bi.transpose().lazyProduct(V.zeta[i].template segment<ni>(oi)) +
+                quad.r.template segment<mi>(ci);
+    if (!(lu_solve_in_place(S, X) > Scalar(1e-12))) well_posed = false;
+    gain.template block<mi, ni>(ci, oi) = X.template leftCols<ni>();
+    alpha.template segment<mi>(ci) = X.col(ni);
+  });
+  if (!well_posed) return false;
+
+  static_for<N>([&](auto I) {
+    static_for<N>([&](auto J) { decoupled_block_update<P, I, J>(lin, quad, V, gain, alpha); });
+  });
+  return true;
+}
+
+template <typename P>
+LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                                ValueFunctions<P>& V, Gain<P>& gain,
+                                Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha);
+
+// One step backward: player by player where nothing couples them any more,
+// the coupled recursion elsewhere.
 template <typename P>
 LqStepResult<P> lq_feedback_nash_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
                                       ValueFunctions<P>& V /* in: k+1, out: k */, Gain<P>& gain,
                                       Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  bool decoupled = true;
+  for (int i = 0; i < P::N && decoupled; ++i)
+    decoupled = is_block_diagonal<P>(quad.Q[i]) && is_block_diagonal<P>(V.Z[i]);
+  if (decoupled && lq_decoupled_step(lin, quad, V, gain, alpha)) {
+    LqStepResult<P> r;
+    r.decoupled = true;
+    return r;
+  }
+  return lq_coupled_step(lin, quad, V, gain, alpha);
+}
+
+// The recursion on the joint state, for steps where some term couples players.
+template <typename P>
+LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                                ValueFunctions<P>& V /* in: k+1, out: k */, Gain<P>& gain,
+                                Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
   using Scalar = typename P::Scalar;
   constexpr int n = P::n, m = P::m, N = P::N;
   Eigen::Matrix<Scalar, m, m> S;
