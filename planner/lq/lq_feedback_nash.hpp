@@ -75,7 +75,7 @@ void decoupled_block_update(const LinearModel<P>& lin, const QuadraticModel<P>& 
 // problem: about N sum_j n_j^3 work instead of N n^3 (3 k flops against
 // 49 k in the intersection, whose last ~80 steps are like this once the
 // players have parted). The result equals the coupled step's up to
-// rounding (measured on the sweeps: 1e-14; no unit test yet); the
+// rounding (test LqFeedbackNash.DecoupledStepMatchesTheCoupledOne); the
 // conditioning check is per player. False, with nothing written to V,
 // when a player's S_ii is near-singular: the coupled step then regularises.
 template <typename P>

@@ -243,5 +243,60 @@ TEST(LqFeedbackNash, FeedbackGradientVanishesAlongTheEquilibriumTrajectory) {
   EXPECT_GT(merit_p, 1e-10 * scale_p);
 }
 
+
+// Where no cost couples the players (every Q_i block diagonal, from the
+// terminal step on), the step is solved player by player; it must agree
+// with the coupled recursion on the joint state, and it must be chosen
+// only there: one coupling entry at K sends every step to the coupled one.
+TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
+  std::mt19937 rng(43);
+  DenseGame g = random_game(rng);
+  for (int k = 0; k <= K; ++k)
+    for (int i = 0; i < N; ++i) {
+      Mat blocks = Mat::Zero();
+      static_for<N>([&](auto J) {
+        constexpr int o = P::state_offset[J], nj = P::state_dim[J];
+        blocks.block<nj, nj>(o, o) = g.Q[k][i].block<nj, nj>(o, o);
+      });
+      g.Q[k][i] = blocks;
+    }
+  auto run = [&](bool coupled_only, int& decoupled_steps) {
+    Strategies s;
+    ValueFunctions<P> V;
+    for (int i = 0; i < N; ++i) {
+      V.Z[i] = g.Q[K][i];
+      V.zeta[i] = g.l[K][i];
+    }
+    decoupled_steps = 0;
+    for (int k = K - 1; k >= 0; --k) {
+      const auto lin = linear_model(g, k);
+      const auto quad = quadratic_model(g, k);
+      const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
+                                  : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
+      decoupled_steps += r.decoupled;
+    }
+    s.V0 = V;
+    return s;
+  };
+  int decoupled = 0, none = 0;
+  const Strategies a = run(false, decoupled), b = run(true, none);
+  EXPECT_EQ(decoupled, K);
+  EXPECT_EQ(none, 0);
+  for (int k = 0; k < K; ++k) {
+    EXPECT_LT(rel_err(a.gain[k], b.gain[k]), 1e-12) << "step " << k;
+    EXPECT_LT(rel_err(a.alpha[k], b.alpha[k]), 1e-12) << "step " << k;
+  }
+  for (int i = 0; i < N; ++i) {
+    EXPECT_LT(rel_err(a.V0.Z[i], b.V0.Z[i]), 1e-12) << "player " << i;
+    EXPECT_LT(rel_err(a.V0.zeta[i], b.V0.zeta[i]), 1e-12) << "player " << i;
+    EXPECT_TRUE(is_block_diagonal<P>(a.V0.Z[i]));
+  }
+
+  g.Q[K][0](0, P::state_offset[1]) = g.Q[K][0](P::state_offset[1], 0) = 0.01;
+  const Strategies c = run(false, decoupled), d = run(true, none);
+  EXPECT_EQ(decoupled, 0);
+  for (int k = 0; k < K; ++k) EXPECT_EQ(c.gain[k], d.gain[k]) << "step " << k;
+}
+
 }  // namespace
 }  // namespace vigil::planner
