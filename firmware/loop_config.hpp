@@ -24,6 +24,10 @@ struct LoopConfig {
   // An unconverged plan is refused when any player's lane, speed or steering
   // row is violated by more than this (m, m/s, rad).
   double conduct_tolerance = 0.05;
+  // ... and when, within this look-ahead, it comes closer to another road
+  // user's benign prediction than their proximity row asks (firmware/
+  // benign_clearance.hpp); the same tolerance applies (m).
+  hal::Micros clearance_lookahead_us = 5000000;
 
   // Actuator limits on the commanded inputs (the planner's R keeps plans
   // well inside them; an infeasible or unconverged one may not).
@@ -68,7 +72,7 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
       !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
-      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || !(c.safe_stop_offset_m >= 0))
+      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || c.clearance_lookahead_us == 0 || !(c.safe_stop_offset_m >= 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "firmware/active_plan.hpp"
+#include "firmware/benign_clearance.hpp"
 #include "firmware/input_validation.hpp"
 #include "firmware/loop_config.hpp"
 #include "firmware/mode_machine.hpp"
@@ -301,10 +302,15 @@ class PlannerLoop {
   // that meets every row is as good as one that meets them with room.
   static Scalar excess(Scalar violation) { return violation > Scalar(0) ? violation : Scalar(0); }
 
-  bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) const {
+  bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) {
     using S = planner::SolveStatus;
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
-    if (st.status != S::converged && !conduct_is_sane()) return false;
+    if (st.status != S::converged &&
+        (!conduct_is_sane() ||
+         !keeps_clear_of_benign_traffic(spec_, ws_.solution,
+                                        int(cfg_.clearance_lookahead_us / step_us_),
+                                        cfg_.conduct_tolerance, scratch_)))
+      return false;
     switch (st.status) {
       case S::converged:
         return true;

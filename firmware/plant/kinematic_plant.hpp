@@ -14,7 +14,7 @@
 #include "hal/actuator.hpp"
 #include "hal/clock.hpp"
 #include "hal/vehicle_state.hpp"
-#include "planner/control/lane_keeping.hpp"
+#include "planner/control/benign_prediction.hpp"
 #include "planner/core/static_for.hpp"
 #include "planner/dynamics/integrator.hpp"
 #include "planner/solver/game_spec.hpp"
@@ -99,16 +99,7 @@ class KinematicPlant final : public hal::VehicleStateSource, public hal::Actuato
     if constexpr (I == 0) {
       u << Scalar(ego_u_[0]), Scalar(ego_u_[1]);
     } else {
-      const planner::control::LaneError e =
-          planner::control::lane_error(spec_.lanes[I], double(xi(0)), double(xi(1)), double(xi(2)));
-      const planner::control::LaneKeepingGains g;
-      planner::control::CarCommand c;
-      if constexpr (M::kHasSteering)
-        c = planner::control::keep_lane_car(e, double(xi(3)), double(xi(M::kSteeringIndex)),
-                                            double(xi(5)), v_ref_[I], g);
-      else
-        c = planner::control::keep_lane_walker(e, double(xi(3)), v_ref_[I], g);
-      u << Scalar(c.steer_rate_rad_s), Scalar(c.jerk_m_s3);
+      u = planner::control::keep_lane_control<I>(spec_, xi, v_ref_[I]);
     }
     return u;
   }

@@ -9,6 +9,9 @@ vigil_firmware_test(vigil-test-loop-modes loop_modes_test.cpp)
 # The executed plan's copy and what it gives back to a warm start.
 vigil_firmware_test(vigil-test-active-plan active_plan_test.cpp)
 
+# The clearance an unconverged plan keeps from the others' benign prediction.
+vigil_firmware_test(vigil-test-benign-clearance benign_clearance_test.cpp)
+
 # The minimal-risk manoeuvre's command, by hand.
 vigil_firmware_test(vigil-test-safe-stop safe_stop_test.cpp)
 

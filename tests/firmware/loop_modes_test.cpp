@@ -124,12 +124,16 @@ TEST(PlannerLoop, ReadyWithoutAnyUsablePlanGoesToSafeStop) {
 
 // An overloaded CPU: every clock read costs more than the solve budget, so
 // each solve meets its deadline before its first iteration. Nothing usable:
-// counted as overruns, and the previous plan keeps running.
+// counted as overruns, and the previous plan keeps running. The slow clock
+// carries the world about 14 s on, so the other car starts far enough away
+// (200 m) that the game is still the benign one when the clock recovers.
 TEST(PlannerLoop, DeadlineWithoutAnIterateFallsBack) {
   Rig rig;
   firmware::LoopConfig cfg;
   cfg.max_state_age_us = 10000000;  // the slow clock must not make inputs stale
-  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  OncomingSpec spec = benign();
+  spec.x0(7) = 200.0;
+  ASSERT_EQ(rig.start(spec, cfg), Rig::Loop::InitError::none);
   rig.cycles(3);
   ASSERT_EQ(rig.loop().mode(), Mode::active);
   rig.clock.set_cost_per_read_us(cfg.solve_budget_us + 1000);
@@ -148,8 +152,11 @@ TEST(PlannerLoop, DeadlineWithoutAnIterateFallsBack) {
 TEST(PlannerLoop, InfeasiblePlanIsExecutedAndFlagged) {
   Rig rig;
   OncomingSpec spec = benign();
-  spec.x0(1) = -1.0;  // the cars 3.6 m apart, inside the 5 m proximity bound
-  spec.x0(7) = 1.0;
+  // The cars 3.6 m apart, inside the 5 m proximity bound, and just past each
+  // other: no plan meets the row at step 0, and every one keeps clear of
+  // where the other car is going (firmware/benign_clearance.hpp).
+  spec.x0(1) = 1.0;
+  spec.x0(7) = -1.0;
   ASSERT_EQ(rig.start(spec), Rig::Loop::InitError::none);
   // Some of the warm re-solves that follow break a conduct row and are
   // refused (DEGRADED keeps the flagged plan); the loop stays in control.

@@ -48,22 +48,22 @@ function(no_collision_at_every_t_adv name args)
   endforeach()
 endfunction()
 
-# Cooperative oncoming traffic. At T_adv >= 2.5 s the solver finds no plan
-# whose conduct rows hold (issue 2), the firmware refuses them and brakes
-# in lane (SAFE_STOP); the test holds the outcome, the README says how it
-# is reached.
+# Cooperative oncoming traffic. At T_adv >= 2.5 s the solver finds no
+# feasible plan (issue 2); the firmware refuses the infeasible ones that
+# break the ego's own rows or close in on the other car's benign
+# prediction, and brakes in lane (SAFE_STOP).
 no_collision_at_every_t_adv(cooperative-oncoming "--behavior cooperative")
 
 # The aggressive car heads for the ego the whole run, beyond the game's
 # model. What the ego must never do is drive into it: at the first contact,
 # if any, the ego stands (ego_speed_at_collision_m_s, the step before the
-# contact). At T_adv = 0 and 1 s they never touch; at 2.5 s the ego stops
-# in lane and the car rams it standing. At 4 s the ego, executing the
-# solver's infeasible plans (the game at 4 s has none that keeps 5 m), is
-# at 4.5 m/s when they meet: that test is DISABLED, it documents the
-# failure (2026-12-16, since the SIL ego brakes and accelerates as
-# commanded; before, its speed servo followed a quarter of the plan's
-# acceleration and it never got there).
+# contact). At T_adv = 0 they never touch; from 1 s on the ego stops in
+# lane and the car rams it standing. At 4 s the test is DISABLED: the
+# game has no plan that keeps 5 m, and whether the ego is still moving when
+# the car reaches it depends on the solver's rounding (2026-12-16, the
+# same firmware: standing with the LQ step player by player, 2.6 m/s with
+# the coupled step it replaced; before the benign-clearance check, 4.5 m/s).
+# The aggressive car is not benign, so that check does not predict it.
 foreach(t 0 1 2.5 4)
   set(dir ${runs}/aggressive-seed1-${t})
   sil_test(sil-aggressive-seed1-tadv-${t}-ego-never-drives-into-it

@@ -1,0 +1,51 @@
+#pragma once
+// What the other road users do if nobody is hostile: each keeps its own lane
+// at a given speed (lane_keeping.hpp). The kinematic plant drives its
+// cooperative agents so, and the firmware predicts the others so when it
+// judges a plan the game could not make feasible.
+#include "planner/control/lane_keeping.hpp"
+#include "planner/core/static_for.hpp"
+#include "planner/solver/step_models.hpp"
+
+namespace vigil::planner::control {
+
+// Player I's lane-keeping controls at its state xi, toward speed v_ref (m/s).
+template <int I, typename Spec>
+typename Spec::P::template Model<I>::Control keep_lane_control(
+    const Spec& spec, const typename Spec::P::template Model<I>::State& xi, double v_ref_m_s) {
+  using M = typename Spec::P::template Model<I>;
+  using Scalar = typename Spec::Scalar;
+  const LaneError e = lane_error(spec.lanes[I], double(xi(0)), double(xi(1)), double(xi(2)));
+  const LaneKeepingGains g;
+  CarCommand c;
+  if constexpr (M::kHasSteering)
+    c = keep_lane_car(e, double(xi(3)), double(xi(M::kSteeringIndex)), double(xi(5)), v_ref_m_s,
+                      g);
+  else
+    c = keep_lane_walker(e, double(xi(3)), v_ref_m_s, g);
+  typename M::Control u;
+  u << Scalar(c.steer_rate_rad_s), Scalar(c.jerk_m_s3);
+  return u;
+}
+
+// x[0..steps] from spec.x0 with every player but the ego keeping its lane at
+// the speed it has at x0 (the ego's part of x is not meaningful). Same
+// steps and integrator as the game.
+template <typename Spec, typename Traj>
+void predict_benign(const Spec& spec, int steps, Traj& out) {
+  using P = typename Spec::P;
+  out.x[0] = spec.x0;
+  for (int k = 0; k < steps; ++k) {
+    out.u[k].setZero();
+    static_for<P::N>([&](auto I) {
+      constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
+      using M = typename P::template Model<i>;
+      if constexpr (i > 0)
+        out.u[k].template segment<M::kControls>(ci) = keep_lane_control<i>(
+            spec, out.x[k].template segment<M::kStates>(oi), double(spec.x0(oi + 3)));
+    });
+    joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr));
+  }
+}
+
+}  // namespace vigil::planner::control
