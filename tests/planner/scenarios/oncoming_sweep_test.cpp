@@ -10,11 +10,8 @@
 // ego that brakes at once still rolls ~2 m, and while the adversary presses
 // in the lanes leave at most 3 m of lateral gap. Whether the equilibrium
 // adversary (its jerk costs 50) gets that close decides it. The solver ends
-// "infeasible": proximity broken by 1.22 m, the imagined adversary over its
-// 10 m/s cap by 1.27 m/s, every one of the ego's own rows met (it slows to
-// 2.5 m/s in its lane), so the least-violating plan is one the ego can
-// drive. The disabled test states the result that a feasible equilibrium
-// would require.
+// "infeasible" (max violation 1.00). The disabled test states the result
+// that a feasible equilibrium would require.
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "sweep_expectations.hpp"
@@ -44,23 +41,18 @@ TEST(OncomingSweep, DISABLED_TAdv2p5ConvergesFeasible) {
   vigil::test::expect_status(solve_at(2.5, ws), SolveStatus::converged);
 }
 
-// The rows the firmware holds the ego to (conduct_is_sane): its lane, speed
-// range and steering range.
-TEST(OncomingSweep, TAdv2p5KeepsTheEgosOwnRows) {
+// What the solver guarantees at 2.5 s: an honest status and a finite plan.
+// Which rows that plan keeps is not among it: the ego's own rows held on
+// one build and its steering row broke by 0.39 rad on another whose LQ step
+// differs by 1e-14 (issue 2's notes). The firmware checks them before it
+// executes such a plan (conduct_is_sane, benign_clearance.hpp).
+TEST(OncomingSweep, TAdv2p5EndsUnconvergedWithAFinitePlan) {
   static Solver::WS ws;
-  static Spec spec;
-  spec = scenario::oncoming<double, 150>(steps_before(2.5, 0.1));
-  const SolverOptions<double> opt;
-  const auto& st = Solver::solve(spec, ws, opt);
-  EXPECT_NE(st.status, SolveStatus::converged);
+  const auto& st = solve_at(2.5, ws);
+  EXPECT_TRUE(st.status == SolveStatus::infeasible || st.status == SolveStatus::max_iterations)
+      << to_string(st.status);
+  EXPECT_GT(st.max_violation, SolverOptions<double>().tol_constraint);
   vigil::test::expect_finite<Spec>(ws);
-  for (int r = 0; r < spec.num_rows; ++r) {
-    const auto& row = spec.rows[r];
-    if (row.owner != 0 || row.kind == RowKind::proximity) continue;
-    for (int k = 1; k <= Spec::P::K; ++k)
-      ASSERT_LE(constraint_value(spec, row, ws.solution.x[k]).value, opt.tol_constraint)
-          << "row " << r << " step " << k;
-  }
 }
 
 TEST(OncomingSweep, TAdv5IsInfeasible) {
@@ -68,19 +60,27 @@ TEST(OncomingSweep, TAdv5IsInfeasible) {
   vigil::test::expect_status(solve_at(5.0, ws), SolveStatus::infeasible);
 }
 
-// Whatever the status, every sweep point returns a finite plan, and the
-// ego gives up progress as it imagines the other car adversarial for longer
-// (it brakes rather than meet it).
-TEST(OncomingSweep, EgoYieldsMoreAsTAdvGrows) {
+// The defensive response where the games have equilibria: the longer the
+// ego imagines the other car hostile, the earlier it swerves out of its way
+// (the paper's Fig. 2). Measured: offset at 2 s 1.684, 1.693, 1.919 and
+// 2.538 m right of x0's 1.5 m at T_adv 0, 0.5, 1 and 1.5 s. Converged plans
+// do not depend on rounding (two LQ steps differing by 1e-14 give the same
+// plans to 1e-14); the infeasible points' plans do (the ego's progress at
+// T_adv = 5 s was 6.8 m on one and 46.7 m on the other), so no order is
+// asserted there, only that they are finite.
+TEST(OncomingSweep, EgoSwervesEarlierAsTAdvGrows) {
   static Solver::WS ws;
-  double last = 1e300;
-  for (double t : {0.0, 2.5, 5.0}) {
+  double last = -1e300;
+  for (double t : {0.0, 0.5, 1.0, 1.5}) {
     const auto& st = solve_at(t, ws);
-    EXPECT_NE(st.status, SolveStatus::invalid_input);
+    vigil::test::expect_status(st, SolveStatus::converged);
+    const double offset_m = ws.solution.x[20](0);
+    EXPECT_GT(offset_m, last) << "T_adv " << t << " s";
+    last = offset_m;
+  }
+  for (double t : {2.5, 5.0}) {
+    EXPECT_NE(solve_at(t, ws).status, SolveStatus::invalid_input);
     vigil::test::expect_finite<Spec>(ws);
-    const double progress = vigil::test::ego_progress_m<Spec>(ws);
-    EXPECT_LT(progress, last) << "T_adv " << t << " s";
-    last = progress;
   }
 }
 

@@ -65,15 +65,17 @@ TEST(RecedingHorizon, HostileRelativeWindowNeverFails) {
 }
 
 // T_adv = 2.5 s fixed in world time: the window [0, 25) slides to
-// [0, max(0, 25 - s)) and is empty from the 25th re-solve on, after which
-// the game is the benign one and must be solved, and stay solved: converged,
-// or at worst infeasible with a violation within 10 tol_constraint (1 cm).
-// Measured (solver of commit 0b1246c): cold infeasible after 119
-// iterations; re-solves infeasible up to the 37th, converged from the 38th
-// on (163 of 200), worst violation after that 3.6e-4; mean 2.5 iterations.
-// Trust-region solver: converged from the 140th (or 177th) re-solve on.
-// Bound: cold / 10.
-TEST(RecedingHorizon, AbsoluteWindowSlidesAndTheGameBecomesSolvable) {
+// [0, max(0, 25 - s)) and is empty from the 25th re-solve on. By then x_0
+// has followed the plans of an infeasible game, whose imagined adversary
+// closed in, and whether the benign game that remains is solvable from
+// there depends on where those plans went, which is rounding: converged
+// from re-solve 38 (merit line search), 140 and 177 (two trust-region
+// builds), 92 (main at 77d959e), and never with the LQ step player by
+// player (the ego turned round in the infeasible phase). So only what holds
+// for every draw is asserted: no failure, honest statuses, the window where
+// it belongs, re-solves far cheaper than the cold solve. The feasible game's
+// subgame re-solves are the next test.
+TEST(RecedingHorizon, AbsoluteWindowSlidesThroughAnInfeasibleGame) {
   static Spec spec = scenario::oncoming<double, 150>(steps_before(2.5, 0.1));
   spec.anchor = WindowAnchor::absolute;
   const Record run = receding(spec);
@@ -82,15 +84,23 @@ TEST(RecedingHorizon, AbsoluteWindowSlidesAndTheGameBecomesSolvable) {
   EXPECT_EQ(run.dishonest, 0);
   EXPECT_EQ(spec.window[1].begin, 0);
   EXPECT_EQ(spec.window[1].end, 0);
-  ASSERT_GE(run.first_converged, 1);
-  // The window empties at re-solve 25, but x_0 follows the imagined
-  // adversary, which has closed in by then: the ego's proximity row stays
-  // out of reach until the cars have passed. When the solver first converges
-  // after that is sensitive to round-off in the infeasible phase (measured:
-  // 38 with the merit line search, 140 and 177 with two trust-region
-  // builds), so only "it does, and then stays converged" is asserted.
-  EXPECT_EQ(run.unfinished_after_first_converged, 0);
-  EXPECT_LE(run.max_violation_after_first_converged, 10 * SolverOptions<double>().tol_constraint);
+  EXPECT_LE(mean_warm(run), run.cold_iterations / 10.0);
+}
+
+// T_adv = 1.5 s fixed in world time, a game with a plan: each re-solve is
+// the previous game's subgame, whose equilibrium the shifted plan nearly
+// is, so all 200 converge, through the window's end at re-solve 15.
+// Measured: cold 257 iterations, warm 401 in all (mean 2.0). Bound: cold / 10.
+TEST(RecedingHorizon, AbsoluteWindowReSolvesOfAFeasibleGameAreItsSubgame) {
+  static Spec spec = scenario::oncoming<double, 150>(steps_before(1.5, 0.1));
+  spec.anchor = WindowAnchor::absolute;
+  const Record run = receding(spec);
+  std::cout << "[          ] " << run << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.count[int(SolveStatus::converged)], kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_EQ(spec.window[1].end, 0);
   EXPECT_LE(mean_warm(run), run.cold_iterations / 10.0);
 }
 
