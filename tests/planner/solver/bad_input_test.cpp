@@ -151,8 +151,13 @@ TEST(BadInput, StartInsideProximityRadiusIsInfeasibleNotAnError) {
     const auto& st = Solver::solve(spec, ws, SolverOptions<double>{});
     EXPECT_EQ(st.status, SolveStatus::infeasible);
     EXPECT_EQ(st.input_error, InputError::initial_state_violates);
-    EXPECT_GT(st.max_violation, SolverOptions<double>().tol_constraint);
-    EXPECT_EQ(st.worst_row, 0);  // the proximity row
+    // The proximity row cannot be met one step on (nobody moves 3 m in
+    // 0.1 s), so it is violated in the plan and the reported maximum is at
+    // least that. Which row ends worst is rounding: on aarch64, with the LQ
+    // step player by player, another row ends worse than proximity.
+    const double proximity_m = constraint_value(spec, spec.rows[0], ws.solution.x[1]).value;
+    EXPECT_GT(proximity_m, SolverOptions<double>().tol_constraint);
+    EXPECT_GE(st.max_violation, proximity_m);
     EXPECT_TRUE(ws.has_solution);
     expect_no_nan(ws);
   }
