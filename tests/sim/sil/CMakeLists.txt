@@ -109,14 +109,14 @@ sil_test(sil-distracted-seed1-tadv-2.5-stands-in-lane
   "${check} expect ${runs}/distracted-2.5 final_mode in SAFE_STOP"
   "${check} expect ${runs}/distracted-2.5 lane_departures eq 0")
 
-# The intersection (README, "The intersection in SIL"), 12 s, seed 1. At
-# T_adv = 1 s the ego comes through, with cooperative and with distracted
-# traffic. At 0 and 0.5 s it stops too late (SAFE_STOP at 4.4 s): with
-# cooperative traffic at 0 s it clears the left turner (5.29 m) since the
-# stop pulls away from it across the lane; with distracted traffic, and at
-# 0.5 s, it still runs into it at 2.3-4.1 m/s (untested, README).
+# The intersection (README, "The intersection in SIL"), 12 s, seed 1: no
+# collision at T_adv 0, 0.5 and 1 s, cooperative and distracted. At 0 and
+# 0.5 s the loop refuses the unconverged plans that close in on the left
+# turner's benign path and stops in lane at 2.8-2.9 s, 11.6-13.6 m clear
+# (the same with either LQ step); before that check it stopped at 4.4 s,
+# too late, and ran into the left turner in three of these runs.
 set(crossing "--scenario intersection --duration 12 ${quiet}")
-foreach(run cooperative:1 distracted:1 cooperative:0)
+foreach(run cooperative:0 cooperative:0.5 cooperative:1 distracted:0 distracted:0.5 distracted:1)
   string(REPLACE ":" ";" parts ${run})
   list(GET parts 0 b)
   list(GET parts 1 t)
