@@ -145,6 +145,13 @@ class PlannerLoop {
     }
   };
 
+  // The command ticks that fall inside the loop's own rollouts (the
+  // fallback's, the clearance check's) are served from them as from a
+  // solve's: on the M7 a 150-step rollout is about 1 ms.
+  planner::ServiceHook tick_service() {
+    return {[](void* self) { Deadline{static_cast<PlannerLoop*>(self)}.service(); }, this};
+  }
+
   // Everything a previous run left behind; the workspace is refilled by
   // INIT's solve.
   void reset_state() {
@@ -266,7 +273,9 @@ class PlannerLoop {
   // new x_0: what the loop would execute without this cycle's solve.
   Scalar fallback_violation_from(const typename P::State& x0) {
     scratch_.x[0] = x0;
+    const planner::ServiceHook service = tick_service();
     for (int k = 0; k < K; ++k) {
+      service.at_step(k);
       scratch_.u[k] =
           ws_.solution.u[k] - ws_.gain[k].lazyProduct(scratch_.x[k] - ws_.solution.x[k]);
       planner::joint_step(spec_, scratch_.x[k], scratch_.u[k], scratch_.x[k + 1],
@@ -309,7 +318,7 @@ class PlannerLoop {
         (!conduct_is_sane() ||
          !keeps_clear_of_benign_traffic(spec_, ws_.solution,
                                         int(cfg_.clearance_lookahead_us / step_us_),
-                                        cfg_.conduct_tolerance, scratch_)))
+                                        cfg_.conduct_tolerance, scratch_, tick_service())))
       return false;
     switch (st.status) {
       case S::converged:

@@ -5,6 +5,7 @@
 // judges a plan the game could not make feasible.
 #include "planner/control/lane_keeping.hpp"
 #include "planner/core/static_for.hpp"
+#include "planner/solver/deadline.hpp"
 #include "planner/solver/step_models.hpp"
 
 namespace vigil::planner::control {
@@ -30,12 +31,14 @@ typename Spec::P::template Model<I>::Control keep_lane_control(
 
 // x[0..steps] from spec.x0 with every player but the ego keeping its lane at
 // the speed it has at x0 (the ego's part of x is not meaningful). Same
-// steps and integrator as the game.
+// steps and integrator as the game. `service` is called as in a solver
+// rollout (a firmware serves its command ticks there).
 template <typename Spec, typename Traj>
-void predict_benign(const Spec& spec, int steps, Traj& out) {
+void predict_benign(const Spec& spec, int steps, Traj& out, const ServiceHook& service = {}) {
   using P = typename Spec::P;
   out.x[0] = spec.x0;
   for (int k = 0; k < steps; ++k) {
+    service.at_step(k);
     out.u[k].setZero();
     static_for<P::N>([&](auto I) {
       constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];

@@ -372,7 +372,7 @@ class IlqSolver {
       update_multipliers(spec, ws, opt, row_now);
       ++st.outer_iterations;
     }
-    finish(spec, ws, opt, status);
+    finish(spec, ws, opt, status, service);
     return st;
   }
 
@@ -385,7 +385,8 @@ class IlqSolver {
   // Violations count from step 1: x_0 is measured, not planned, so a plan
   // that starts outside a bound and recovers by the next step is feasible
   // (the note initial_state_violates still says it started outside).
-  static void finish(const Spec& spec, WS& ws, const Options& opt, SolveStatus status) {
+  static void finish(const Spec& spec, WS& ws, const Options& opt, SolveStatus status,
+                     const ServiceHook& service) {
     Stats& st = ws.stats;
     using Rows = std::array<Scalar, Spec::kMaxRows>;
     const bool have_best = ws.best_violation < std::numeric_limits<Scalar>::infinity() &&
@@ -422,17 +423,19 @@ class IlqSolver {
         status = SolveStatus::infeasible;
     }
     st.status = status;
-    st.cost = game_costs(spec, ws.solution, ws.quad);
+    st.cost = game_costs(spec, ws.solution, ws.quad, service);
     ws.has_solution = true;
   }
 
   // J_i = sum_{k<K} g_i(k, x_k, u_k) + g_i(K, x_K), game terms only (math.md §1).
-  // q is scratch (the workspace's quad): too large for an MCU stack.
+  // q is scratch (the workspace's quad): too large for an MCU stack. A
+  // K-step pass like a rollout, so the caller's service runs in it too.
   static std::array<Scalar, N> game_costs(const Spec& spec, const Trajectory<P>& traj,
-                                          QuadraticModel<P>& q) {
+                                          QuadraticModel<P>& q, const ServiceHook& service) {
     std::array<Scalar, N> J{};
     using Row = std::array<Scalar, Spec::kMaxRows>;
     for (int k = 0; k <= K; ++k) {
+      service.at_step(k);
       quadraticise(spec, k, traj.x[k], k < K ? &traj.u[k] : nullptr,
                    static_cast<const Row*>(nullptr), static_cast<const Row*>(nullptr), Order::value,
                    q);

@@ -56,10 +56,11 @@ set_tests_properties(vigil-m7-firmware-matches-host PROPERTIES LABELS target TIM
 
 # Command ticks (10 ms) that fall inside a solve are served from the
 # solver's service calls every few steps of a sweep or rollout. Virtual time
-# counts instructions, so the lateness is the same on every run: 313 us at
+# counts instructions, so the lateness is the same on every run: 594 us at
 # most (before those calls, when only the polls between iterations served
-# them: 11.2 ms, and 58 ticks over a period late). 1 ms is a tenth of the
-# period.
+# them: 11.2 ms, and 58 ticks over a period late; 984 us before the final
+# cost pass and the loop's own rollouts called them). 1 ms is a tenth of
+# the period.
 add_test(NAME vigil-m7-commands-wait-at-most-a-millisecond
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/result_field_at_most.sh command_late_us_max 1000
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-m7> 60 90)
