@@ -24,8 +24,9 @@ double ego_distance_m(const Traj& a, const Traj& b, int k, int other_offset) {
 
 // plan.x[0] must be spec.x0; `prediction` is scratch, overwritten.
 template <typename Spec, typename Traj>
-bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps, double tolerance_m,
-                                   Traj& prediction, const planner::ServiceHook& service = {}) {
+bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps,
+                                   double tolerance_m, Traj& prediction,
+                                   const planner::ServiceHook& service = {}) {
   using P = typename Spec::P;
   steps = std::min(steps, P::K);
   planner::control::predict_benign(spec, steps, prediction, service);

@@ -72,7 +72,8 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
     return ConfigError::budget_too_long;
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
       !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
-      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || c.clearance_lookahead_us == 0 || !(c.safe_stop_offset_m >= 0))
+      !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || c.clearance_lookahead_us == 0 ||
+      !(c.safe_stop_offset_m >= 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }

@@ -307,6 +307,14 @@ class PlannerLoop {
     return true;
   }
 
+  // The plan keeps clear of the others' benign prediction over the look-ahead
+  // (firmware/benign_clearance.hpp); scratch_ holds the prediction.
+  bool clears_benign_traffic() {
+    return keeps_clear_of_benign_traffic(spec_, ws_.solution,
+                                         int(cfg_.clearance_lookahead_us / step_us_),
+                                         cfg_.conduct_tolerance, scratch_, tick_service());
+  }
+
   // How far a plan is outside its constraints. Slack is not a merit: a plan
   // that meets every row is as good as one that meets them with room.
   static Scalar excess(Scalar violation) { return violation > Scalar(0) ? violation : Scalar(0); }
@@ -314,12 +322,7 @@ class PlannerLoop {
   bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) {
     using S = planner::SolveStatus;
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
-    if (st.status != S::converged &&
-        (!conduct_is_sane() ||
-         !keeps_clear_of_benign_traffic(spec_, ws_.solution,
-                                        int(cfg_.clearance_lookahead_us / step_us_),
-                                        cfg_.conduct_tolerance, scratch_, tick_service())))
-      return false;
+    if (st.status != S::converged && !(conduct_is_sane() && clears_benign_traffic())) return false;
     switch (st.status) {
       case S::converged:
         return true;

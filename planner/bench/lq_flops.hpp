@@ -34,8 +34,8 @@ constexpr double lq_decoupled_step_flops() {
   for (int i = 0; i < P::N; ++i) {
     const double ni = P::state_dim[i], mi = P::control_dim[i];
     // b_i' Z_ii, S_ii, Y_ii, LU and solve
-    f += 2 * mi * ni * ni + 2 * mi * ni * mi + 2 * mi * ni * (ni + 1) +
-         2.0 / 3.0 * mi * mi * mi + 2 * mi * mi * (ni + 1);
+    f += 2 * mi * ni * ni + 2 * mi * ni * mi + 2 * mi * ni * (ni + 1) + 2.0 / 3.0 * mi * mi * mi +
+         2 * mi * mi * (ni + 1);
     for (int j = 0; j < P::N; ++j) {
       const double nj = P::state_dim[j], mj = P::control_dim[j];
       // F_j, beta_j, zeta, Z F, F' (Z F)

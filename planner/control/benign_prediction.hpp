@@ -20,8 +20,7 @@ typename Spec::P::template Model<I>::Control keep_lane_control(
   const LaneKeepingGains g;
   CarCommand c;
   if constexpr (M::kHasSteering)
-    c = keep_lane_car(e, double(xi(3)), double(xi(M::kSteeringIndex)), double(xi(5)), v_ref_m_s,
-                      g);
+    c = keep_lane_car(e, double(xi(3)), double(xi(M::kSteeringIndex)), double(xi(5)), v_ref_m_s, g);
   else
     c = keep_lane_walker(e, double(xi(3)), v_ref_m_s, g);
   typename M::Control u;

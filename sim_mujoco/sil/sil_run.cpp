@@ -211,7 +211,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     log << line.dump() << '\n';
     if (!o.quiet && (c + 1) % 10 == 0) {
       // On a terminal one line, rewritten; into a file or a pipe, a line each.
-      std::fprintf(stderr, "%svigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s%s",
+      std::fprintf(stderr,
+                   "%svigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s%s",
                    tty ? "\r" : "", double(clock.now_us()) * 1e-6, o.duration_s,
                    hal::to_string(loop.mode()), m.min_separation_m, loop.last_solve_us() * 1e-3,
                    m.collision ? " COLLISION" : "", tty ? "" : "\n");

@@ -36,10 +36,8 @@ struct Record {
   int window_errors = 0;     // re-solves whose adversarial window is not where it should be
   int first_converged = -1;  // first re-solve that converged
   int dishonest = 0;         // "converged" with a constraint violated beyond tol
-  // From the first convergence on: worst violation, and re-solves that ended
-  // neither converged nor infeasible (budget spent).
+  // From the first convergence on: worst violation.
   double max_violation_after_first_converged = -1e300;
-  int unfinished_after_first_converged = 0;
 };
 
 template <typename Spec>
@@ -83,12 +81,9 @@ Record receding(Spec& spec) {
     if (st.status == SolveStatus::converged && run.first_converged < 0) run.first_converged = r;
     if (st.status == SolveStatus::converged && !(st.max_violation <= opt.tol_constraint))
       ++run.dishonest;
-    if (run.first_converged >= 0) {
+    if (run.first_converged >= 0)
       run.max_violation_after_first_converged =
           std::max(run.max_violation_after_first_converged, st.max_violation);
-      if (st.status != SolveStatus::converged && st.status != SolveStatus::infeasible)
-        ++run.unfinished_after_first_converged;
-    }
   }
   return run;
 }

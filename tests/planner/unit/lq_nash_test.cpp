@@ -243,7 +243,6 @@ TEST(LqFeedbackNash, FeedbackGradientVanishesAlongTheEquilibriumTrajectory) {
   EXPECT_GT(merit_p, 1e-10 * scale_p);
 }
 
-
 // Where no cost couples the players (every Q_i block diagonal, from the
 // terminal step on), the step is solved player by player; it must agree
 // with the coupled recursion on the joint state, and it must be chosen
