@@ -97,20 +97,26 @@ void backward(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
   static ValueFunctions<P> V;
   static std::array<Gain<P>, K> gain;
   static std::array<typename P::Control, K> alpha;
-  int decoupled = 0;
+  int decoupled = 0, grouped = 0;
+  double flops = 0;
   for (auto _ : state) {
     for (int i = 0; i < P::N; ++i) {
       V.Z[i] = quad[K].Q[i];
       V.zeta[i] = quad[K].l[i];
     }
-    decoupled = 0;
-    for (int k = K - 1; k >= 0; --k)
-      decoupled += lq_feedback_nash_step(lin[k], quad[k], V, gain[k], alpha[k]).decoupled;
+    decoupled = grouped = 0;
+    flops = 0;
+    unsigned joint = (1u << P::N) - 1;  // passed on from step to step, as the solver does
+    for (int k = K - 1; k >= 0; --k) {
+      joint = lq_feedback_nash_step(lin[k], quad[k], V, gain[k], alpha[k], joint).joint;
+      decoupled += joint == 0;
+      grouped += joint != 0 && joint != (1u << P::N) - 1;
+      flops += vigil::bench::lq_step_flops<P>(joint);
+    }
     benchmark::DoNotOptimize(gain[0](0, 0));
   }
-  const double flops = vigil::bench::lq_step_flops<P>() * (K - decoupled) +
-                       vigil::bench::lq_decoupled_step_flops<P>() * decoupled;
   state.counters["decoupled_steps"] = decoupled;
+  state.counters["grouped_steps"] = grouped;
   state.counters["GFLOP/s"] =
       benchmark::Counter(flops * 1e-9 * double(state.iterations()), benchmark::Counter::kIsRate);
 }

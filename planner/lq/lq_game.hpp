@@ -47,4 +47,12 @@ struct ValueFunctions {
 template <typename P>
 using Gain = Eigen::Matrix<typename P::Scalar, P::m, P::n>;
 
+template <typename P>
+struct LqStepResult {
+  bool regularised = false;  // S was near-singular and got a diagonal shift
+  // The players solved as one game, bit i for player i: all of them on the
+  // coupled step, none when player by player, a group in between.
+  unsigned joint = 0;
+};
+
 }  // namespace vigil::planner

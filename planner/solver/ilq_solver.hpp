@@ -118,6 +118,7 @@ class IlqSolver {
     Sweep out{Scalar(0), true};
     typename P::State x_next;
     const bool reuse = ws.stages_match_solution && records_stages(spec);
+    unsigned joint = (1u << N) - 1;  // what Z_i at K couples: read off it
     for (int k = K - 1; k >= 0; --k) {
       service.at_step(k);
       if (reuse)
@@ -127,7 +128,9 @@ class IlqSolver {
       quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad,
                    ws.backoff);
       ws.quad.R.array() += ws.damping;
-      const auto lq = lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k]);
+      const auto lq =
+          lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k], joint);
+      joint = lq.joint;
       if (lq.regularised) ++ws.stats.regularised_steps;
       if (!ws.gain[k].allFinite() || !ws.alpha[k].allFinite()) {
         out.finite = false;

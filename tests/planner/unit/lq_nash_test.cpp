@@ -105,6 +105,7 @@ struct Strategies {
   std::array<Eigen::Matrix<double, m, 1>, K> alpha;
   ValueFunctions<P> V0;  // every player's value function at k = 0
   bool regularised = false;
+  std::array<unsigned, K> joint{};  // the players each step solved as one game
 };
 
 Strategies planner_solution(const DenseGame& g) {
@@ -114,10 +115,12 @@ Strategies planner_solution(const DenseGame& g) {
     V.Z[i] = g.Q[K][i];
     V.zeta[i] = g.l[K][i];
   }
-  for (int k = K - 1; k >= 0; --k)
-    s.regularised |=
-        lq_feedback_nash_step(linear_model(g, k), quadratic_model(g, k), V, s.gain[k], s.alpha[k])
-            .regularised;
+  for (int k = K - 1; k >= 0; --k) {
+    const auto r =
+        lq_feedback_nash_step(linear_model(g, k), quadratic_model(g, k), V, s.gain[k], s.alpha[k]);
+    s.regularised |= r.regularised;
+    s.joint[k] = r.joint;
+  }
   s.V0 = V;
   return s;
 }
@@ -162,6 +165,24 @@ BestResponse best_response(const DenseGame& g, const Strategies& s, int i) {
   return br;
 }
 
+// Zeroes every block (a, b), a != b, of every Q_i unless both a and b are
+// in `group`: the game then couples only the group's players.
+void couple_only(DenseGame& g, unsigned group) {
+  for (int k = 0; k <= K; ++k)
+    for (int i = 0; i < N; ++i)
+      static_for<N>([&](auto A) {
+        static_for<N>([&](auto B) {
+          constexpr int a = A, b = B;
+          if constexpr (a != b) {
+            if (in_group(group, a) && in_group(group, b)) return;
+            constexpr int oa = P::state_offset[a], na = P::state_dim[a];
+            constexpr int ob = P::state_offset[b], nb = P::state_dim[b];
+            g.Q[k][i].block<na, nb>(oa, ob).setZero();
+          }
+        });
+      });
+}
+
 // Relative error ||a - b|| / ||b||. The problems are well conditioned
 // (R >= 0.5, Q >= 0.1 I, |A - I| <= 0.3): two different elimination orders
 // agree to ~1e-13, so 1e-9 catches any wrong term while tolerating round-off.
@@ -171,12 +192,18 @@ double rel_err(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
 }
 constexpr double kTol = 1e-9;
 
+// Trials 0-4 couple every player; 5-7 only the players 0 and 1, 0 and 2,
+// 1 and 2 (the grouped step), 8 none (the decoupled step).
 TEST(LqFeedbackNash, EachPlayersStrategyIsItsBestResponseToTheOthers) {
   std::mt19937 rng(41);
-  for (int trial = 0; trial < 5; ++trial) {
-    const DenseGame g = random_game(rng);
+  constexpr unsigned groups[] = {0b011, 0b101, 0b110, 0b000};
+  for (int trial = 0; trial < 9; ++trial) {
+    DenseGame g = random_game(rng);
+    if (trial >= 5) couple_only(g, groups[trial - 5]);
     const Strategies s = planner_solution(g);
     ASSERT_FALSE(s.regularised) << "trial " << trial;
+    for (int k = 0; k < K; ++k)
+      ASSERT_EQ(s.joint[k], trial < 5 ? (1u << N) - 1 : groups[trial - 5]) << "trial " << trial;
     for (int i = 0; i < N; ++i) {
       const BestResponse br = best_response(g, s, i);
       const int ci = P::control_offset[i];
@@ -246,7 +273,8 @@ TEST(LqFeedbackNash, FeedbackGradientVanishesAlongTheEquilibriumTrajectory) {
 // Where no cost couples the players (every Q_i block diagonal, from the
 // terminal step on), the step is solved player by player; it must agree
 // with the coupled recursion on the joint state, and it must be chosen
-// only there: one coupling entry at K sends every step to the coupled one.
+// only there: one coupling entry at K sends every step to a joint solve of
+// the players it couples.
 TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
   std::mt19937 rng(43);
   DenseGame g = random_game(rng);
@@ -272,7 +300,8 @@ TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
       const auto quad = quadratic_model(g, k);
       const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
                                   : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
-      decoupled_steps += r.decoupled;
+      s.joint[k] = r.joint;
+      decoupled_steps += r.joint == 0;
     }
     s.V0 = V;
     return s;
@@ -288,13 +317,63 @@ TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
   for (int i = 0; i < N; ++i) {
     EXPECT_LT(rel_err(a.V0.Z[i], b.V0.Z[i]), 1e-12) << "player " << i;
     EXPECT_LT(rel_err(a.V0.zeta[i], b.V0.zeta[i]), 1e-12) << "player " << i;
-    EXPECT_TRUE(is_block_diagonal<P>(a.V0.Z[i]));
+    EXPECT_EQ(coupled_players<P>(a.V0.Z[i]), 0u);
   }
 
+  // Entries at K coupling players 0 and 1, then 1 and 2: every step solves
+  // those players as one game, then all three on the coupled step itself.
   g.Q[K][0](0, P::state_offset[1]) = g.Q[K][0](P::state_offset[1], 0) = 0.01;
   const Strategies c = run(false, decoupled), d = run(true, none);
   EXPECT_EQ(decoupled, 0);
-  for (int k = 0; k < K; ++k) EXPECT_EQ(c.gain[k], d.gain[k]) << "step " << k;
+  for (int k = 0; k < K; ++k) {
+    EXPECT_EQ(c.joint[k], 0b011u) << "step " << k;
+    EXPECT_LT(rel_err(c.gain[k], d.gain[k]), 1e-12) << "step " << k;
+  }
+  g.Q[K][2](P::state_offset[1], P::state_offset[2]) =
+      g.Q[K][2](P::state_offset[2], P::state_offset[1]) = 0.01;
+  const Strategies e = run(false, decoupled), f = run(true, none);
+  for (int k = 0; k < K; ++k) {
+    EXPECT_EQ(e.joint[k], 0b111u) << "step " << k;
+    EXPECT_EQ(e.gain[k], f.gain[k]) << "step " << k;
+  }
+}
+
+// Where the Q_i couple only a group of players, the group is solved as a
+// game of its own and the others player by player; it must agree with the
+// coupled recursion on the joint state, at every step, for each group.
+TEST(LqFeedbackNash, GroupedStepMatchesTheCoupledOne) {
+  for (unsigned group : {0b011u, 0b101u, 0b110u}) {
+    std::mt19937 rng(44 + group);
+    DenseGame g = random_game(rng);
+    couple_only(g, group);
+    ValueFunctions<P> Va, Vb, Vc;
+    for (int i = 0; i < N; ++i) {
+      Va.Z[i] = Vb.Z[i] = Vc.Z[i] = g.Q[K][i];
+      Va.zeta[i] = Vb.zeta[i] = Vc.zeta[i] = g.l[K][i];
+    }
+    Gain<P> ga, gb, gc;
+    Eigen::Matrix<double, m, 1> aa, ab, ac;
+    unsigned carried = (1u << N) - 1;
+    for (int k = K - 1; k >= 0; --k) {
+      const auto lin = linear_model(g, k);
+      const auto quad = quadratic_model(g, k);
+      const auto ra = lq_feedback_nash_step(lin, quad, Va, ga, aa);
+      const auto rb = lq_coupled_step(lin, quad, Vb, gb, ab);
+      // The solver passes each step's joint on instead of reading the Z_i'.
+      carried = lq_feedback_nash_step(lin, quad, Vc, gc, ac, carried).joint;
+      EXPECT_EQ(carried, group) << "step " << k;
+      EXPECT_EQ(gc, ga) << "step " << k;
+      EXPECT_EQ(ra.joint, group) << "step " << k;
+      EXPECT_EQ(rb.joint, (1u << N) - 1);
+      EXPECT_LT(rel_err(ga, gb), 1e-12) << "group " << group << ", step " << k;
+      EXPECT_LT(rel_err(aa, ab), 1e-12) << "group " << group << ", step " << k;
+      for (int i = 0; i < N; ++i) {
+        EXPECT_LT(rel_err(Va.Z[i], Vb.Z[i]), 1e-12) << "group " << group << ", player " << i;
+        EXPECT_LT(rel_err(Va.zeta[i], Vb.zeta[i]), 1e-12) << "group " << group << ", player " << i;
+      }
+      EXPECT_EQ(coupled_players<P>(Va.Z[0]) & ~group, 0u) << "step " << k;
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,149 @@
+#pragma once
+// The LQ feedback Nash step where no cost term couples two players, at this
+// step or any later one: every block is its own small problem.
+#include <Eigen/Core>
+#include <tuple>
+
+#include "planner/core/static_for.hpp"
+#include "planner/lq/column_product.hpp"
+#include "planner/lq/lq_game.hpp"
+#include "planner/lq/small_lu.hpp"
+
+namespace vigil::planner {
+
+// The players that M (n x n) couples, added to `joint`: bits a and b set
+// when block (a, b) or (b, a) holds a non-zero entry, a != b. A pair whose
+// players are both in `joint` already is not looked at.
+template <typename P, typename Mat>
+unsigned coupled_players(const Mat& M, unsigned joint = 0) {
+  using Scalar = typename P::Scalar;
+  static_for<P::N>([&](auto A) {
+    static_for<P::N>([&](auto B) {
+      constexpr int a = A, b = B;
+      constexpr unsigned pair = (1u << a) | (1u << b);
+      if constexpr (a < b) {
+        constexpr int oa = P::state_offset[a], na = P::state_dim[a];
+        constexpr int ob = P::state_offset[b], nb = P::state_dim[b];
+        if ((joint & pair) != pair &&
+            (!(M.template block<na, nb>(oa, ob).array() == Scalar(0)).all() ||
+             !(M.template block<nb, na>(ob, oa).array() == Scalar(0)).all()))
+          joint |= pair;
+      }
+    });
+  });
+  return joint;
+}
+
+// The players that some cost term at this step, or some later one, couples:
+// the union over every Q_i and every Z_i'. Zero when all are block diagonal.
+// z_joint bounds the players the Z_i' couple (the last step's joint: every
+// form of the step leaves Z_i block diagonal outside it); when it is all of
+// them, the bound says nothing and the Z_i' are looked at.
+template <typename P>
+unsigned coupled_players(const QuadraticModel<P>& quad, const ValueFunctions<P>& V,
+                         unsigned z_joint) {
+  constexpr unsigned all = (1u << P::N) - 1;
+  const bool look_at_z = z_joint == all;
+  unsigned joint = look_at_z ? 0 : z_joint;
+  for (int i = 0; i < P::N && joint != all; ++i) {
+    joint = coupled_players<P>(quad.Q[i], joint);
+    if (look_at_z && joint != all) joint = coupled_players<P>(V.Z[i], joint);
+  }
+  return joint;
+}
+
+// Player i's value function on block j, from the block-diagonal strategy:
+// F_j = A_j - b_j P_jj, beta_j = -b_j alpha_j,
+//   zeta_i[j] = F_j'(zeta_i[j] + Z_i[j,j] beta_j) + l_i[j] (+ P_ii'(R_ii alpha_i - r_i), j = i)
+//   Z_i[j,j]  = F_j' Z_i[j,j] F_j + Q_i[j,j]                (+ P_ii' R_ii P_ii, j = i)
+template <typename P, int i, int j>
+void decoupled_block_update(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                            ValueFunctions<P>& V, const Gain<P>& gain,
+                            const Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int oj = P::state_offset[j], cj = P::control_offset[j];
+  constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+  const auto& bj = std::get<j>(lin.B);
+  const auto Pj = gain.template block<mj, nj>(cj, oj);
+  const Eigen::Matrix<Scalar, nj, nj> F = std::get<j>(lin.A) - bj.lazyProduct(Pj);
+  const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
+  auto Z = V.Z[i].template block<nj, nj>(oj, oj);
+  auto zeta = V.zeta[i].template segment<nj>(oj);
+  const Eigen::Matrix<Scalar, nj, 1> carried = zeta + Z.lazyProduct(beta);
+  Eigen::Matrix<Scalar, nj, 1> zeta_k =
+      F.transpose().lazyProduct(carried) + quad.l[i].template segment<nj>(oj);
+  Eigen::Matrix<Scalar, nj, nj> ZF =
+      Eigen::Matrix<Scalar, nj, nj>::Zero();  // GCC 12 cannot see column_product fill it
+  column_product(Z, F, ZF);
+  Eigen::Matrix<Scalar, mj, nj> RP;
+  if constexpr (j == i) {
+    const auto Ri = quad.R.template segment<mj>(cj);
+    const Eigen::Matrix<Scalar, mj, 1> own =
+        Ri.cwiseProduct(alpha.template segment<mj>(cj)) - quad.r.template segment<mj>(cj);
+    zeta_k += Pj.transpose().lazyProduct(own);
+    RP = Ri.asDiagonal() * Pj;
+  }
+  zeta = zeta_k;
+  // Z_k = F' Z F + Q (+ P' R P): the upper triangle, mirrored, as the coupled step.
+  const auto Q = quad.Q[i].template block<nj, nj>(oj, oj);
+  for (int c = 0; c < nj; ++c)
+    for (int r = 0; r <= c; ++r) {
+      Scalar z = Q(r, c) + F.col(r).dot(ZF.col(c));
+      if constexpr (j == i) z += Pj.col(r).dot(RP.col(c));
+      Z(r, c) = Z(c, r) = z;
+    }
+}
+
+// Player i's strategy when nothing couples it to another player: its own
+// Riccati step on its block, u_i = -P_ii dx_i - alpha_i, written into its
+// rows of gain and alpha. False when its S_ii is near-singular.
+template <typename P, int i>
+bool own_block_strategy(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                        const ValueFunctions<P>& V, Gain<P>& gain,
+                        Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int oi = P::state_offset[i], ci = P::control_offset[i];
+  constexpr int ni = P::state_dim[i], mi = P::control_dim[i];
+  const auto& bi = std::get<i>(lin.B);
+  const Eigen::Matrix<Scalar, mi, ni> btZ =
+      bi.transpose().lazyProduct(V.Z[i].template block<ni, ni>(oi, oi));
+  Eigen::Matrix<Scalar, mi, mi> S = btZ.lazyProduct(bi);
+  S.diagonal() += quad.R.template segment<mi>(ci);
+  Eigen::Matrix<Scalar, mi, ni + 1> X;
+  X.template leftCols<ni>() = btZ.lazyProduct(std::get<i>(lin.A));
+  X.col(ni) = bi.transpose().lazyProduct(V.zeta[i].template segment<ni>(oi)) +
+              quad.r.template segment<mi>(ci);
+  const bool well_posed = lu_solve_in_place(S, X) > Scalar(1e-12);
+  gain.template block<mi, ni>(ci, oi) = X.template leftCols<ni>();
+  alpha.template segment<mi>(ci) = X.col(ni);
+  return well_posed;
+}
+
+// The step where no cost term couples two players, at this step or any
+// later one: every Q_i and every Z_i' is block diagonal. Then S, P and F
+// are block diagonal, each Z_i stays so, and every block is its own small
+// problem: about N sum_j n_j^3 work instead of N n^3 (10 k flops against
+// 49 k in the intersection, whose last ~90 steps are like this once the
+// players have parted). The result equals the coupled step's up to
+// rounding (test LqFeedbackNash.DecoupledStepMatchesTheCoupledOne); the
+// conditioning check is per player. False, with nothing written to V,
+// when a player's S_ii is near-singular: the coupled step then regularises.
+template <typename P>
+bool lq_decoupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                       ValueFunctions<P>& V, Gain<P>& gain,
+                       Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  constexpr int N = P::N;
+  bool well_posed = true;
+  gain.setZero();
+  static_for<N>([&](auto I) {
+    well_posed = own_block_strategy<P, I>(lin, quad, V, gain, alpha) && well_posed;
+  });
+  if (!well_posed) return false;
+
+  static_for<N>([&](auto I) {
+    static_for<N>([&](auto J) { decoupled_block_update<P, I, J>(lin, quad, V, gain, alpha); });
+  });
+  return true;
+}
+
+}  // namespace vigil::planner
