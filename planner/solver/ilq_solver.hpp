@@ -44,6 +44,9 @@ class IlqSolver {
   // new x_0, and multipliers and penalties carry over. A strategy that
   // cannot be followed from there (its rollout leaves the trust region
   // around the plan) is dropped for a cold start (stats.warm_dropped).
+  // After a solve that did not converge, solve() is the one to call: the
+  // carried penalties sit at their cap, and a re-solve from there can end
+  // at once on a worse plan (README, "Using the solver").
   template <typename Deadline = NoDeadline>
   static const Stats& resolve(const Spec& spec, WS& ws, const Options& opt,
                               Deadline&& deadline = {}) {
