@@ -57,41 +57,36 @@ constexpr std::array<int, count_players(Mask)> group_members() {
   return member;
 }
 
-// The group's rows and columns of an n x n matrix of P, and back.
-template <typename P, unsigned Mask, typename Full, typename Part>
-void gather_group(const Full& full, Part& part) {
+// Calls copy(full block, group block) for each block of an n x n matrix
+// (or n-vector) of P that lies in the group's rows and columns, with the
+// matching block of the group's own matrix (or vector).
+template <typename P, unsigned Mask, typename Full, typename Part, typename Copy>
+void for_group_blocks(Full& full, Part& part, Copy&& copy) {
   using G = Group<P, Mask>;
   constexpr auto member = group_members<P, Mask>();
   static_for<G::N>([&](auto A) {
     constexpr int oa = P::state_offset[member[A]], ga = G::state_offset[A], na = G::state_dim[A];
-    if constexpr (Full::ColsAtCompileTime == 1) {
-      part.template segment<na>(ga) = full.template segment<na>(oa);
+    if constexpr (std::decay_t<Full>::ColsAtCompileTime == 1) {
+      copy(full.template segment<na>(oa), part.template segment<na>(ga));
     } else {
       static_for<G::N>([&](auto B) {
         constexpr int ob = P::state_offset[member[B]], gb = G::state_offset[B];
         constexpr int nb = G::state_dim[B];
-        part.template block<na, nb>(ga, gb) = full.template block<na, nb>(oa, ob);
+        copy(full.template block<na, nb>(oa, ob), part.template block<na, nb>(ga, gb));
       });
     }
   });
 }
 
+// The group's rows and columns of an n x n matrix of P, and back.
+template <typename P, unsigned Mask, typename Full, typename Part>
+void gather_group(const Full& full, Part& part) {
+  for_group_blocks<P, Mask>(full, part, [](const auto& f, auto&& g) { g = f; });
+}
+
 template <typename P, unsigned Mask, typename Part, typename Full>
 void scatter_group(const Part& part, Full& full) {
-  using G = Group<P, Mask>;
-  constexpr auto member = group_members<P, Mask>();
-  static_for<G::N>([&](auto A) {
-    constexpr int oa = P::state_offset[member[A]], ga = G::state_offset[A], na = G::state_dim[A];
-    if constexpr (Full::ColsAtCompileTime == 1) {
-      full.template segment<na>(oa) = part.template segment<na>(ga);
-    } else {
-      static_for<G::N>([&](auto B) {
-        constexpr int ob = P::state_offset[member[B]], gb = G::state_offset[B];
-        constexpr int nb = G::state_dim[B];
-        full.template block<na, nb>(oa, ob) = part.template block<na, nb>(ga, gb);
-      });
-    }
-  });
+  for_group_blocks<P, Mask>(full, part, [](auto&& f, const auto& g) { f = g; });
 }
 
 // The group's linear and quadratic models and value functions, for its own players.
