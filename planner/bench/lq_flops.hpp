@@ -7,28 +7,25 @@
 // its own block (lq_decoupled_step when that is none of them).
 namespace vigil::bench {
 
-template <typename P>
-constexpr bool in(unsigned joint, int i) {
-  return ((joint >> i) & 1u) != 0;
-}
+constexpr bool in(unsigned joint, int i) { return ((joint >> i) & 1u) != 0; }
 
 // The coupled recursion on the players in `group`, on their states only.
 template <typename P>
 constexpr double group_flops(unsigned group) {
   double n = 0, m = 0;
   for (int j = 0; j < P::N; ++j)
-    if (in<P>(group, j)) {
+    if (in(group, j)) {
       n += P::state_dim[j];
       m += P::control_dim[j];
     }
   double f = 2.0 / 3.0 * m * m * m + 2 * m * m * (n + 1);  // LU and solve
   for (int i = 0; i < P::N; ++i) {
-    if (!in<P>(group, i)) continue;
+    if (!in(group, i)) continue;
     const double ni = P::state_dim[i], mi = P::control_dim[i];
     f += 2 * mi * ni * n;          // b_i' Z_i[i,:]
     f += 2.0 * ni * mi * (n + 1);  // F, beta: player i's rows
     for (int j = 0; j < P::N; ++j) {
-      if (!in<P>(group, j)) continue;
+      if (!in(group, j)) continue;
       const double nj = P::state_dim[j], mj = P::control_dim[j];
       f += 2 * mi * nj * mj + 2 * mi * nj * nj;  // S_ij, Y_ij
     }
@@ -37,7 +34,7 @@ constexpr double group_flops(unsigned group) {
   }
   // every outsider's value on the group's states: Z' F, F' (Z' F), zeta
   for (int i = 0; i < P::N; ++i)
-    if (!in<P>(group, i) && group != 0) f += 2 * n * n * n + n * (n + 1) * n + 6 * n * n;
+    if (!in(group, i) && group != 0) f += 2 * n * n * n + n * (n + 1) * n + 6 * n * n;
   return f;
 }
 
@@ -45,7 +42,7 @@ template <typename P>
 constexpr double lq_step_flops(unsigned joint) {
   double f = joint != 0 ? group_flops<P>(joint) : 0;
   for (int b = 0; b < P::N; ++b) {  // each outsider's own block
-    if (in<P>(joint, b)) continue;
+    if (in(joint, b)) continue;
     const double nb = P::state_dim[b], mb = P::control_dim[b];
     // b_b' Z_bb, S_bb, Y_bb, LU and solve
     f += 2 * mb * nb * nb + 2 * mb * nb * mb + 2 * mb * nb * (nb + 1) + 2.0 / 3.0 * mb * mb * mb +
