@@ -30,11 +30,15 @@ void closed_loop(const LinearModel<P>& lin, const Gain<P>& gain,
   });
 }
 
-// The recursion on the joint state, for steps where some term couples players.
+// The recursion on the joint state, for steps where some term couples
+// players. F and beta: the closed loop it builds, for a caller that needs
+// it too (lq_grouped_step).
 template <typename P>
 LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
                                 ValueFunctions<P>& V /* in: k+1, out: k */, Gain<P>& gain,
-                                Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+                                Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha,
+                                Eigen::Matrix<typename P::Scalar, P::n, P::n>& F,
+                                Eigen::Matrix<typename P::Scalar, P::n, 1>& beta) {
   using Scalar = typename P::Scalar;
   constexpr int n = P::n, m = P::m, N = P::N;
   Eigen::Matrix<Scalar, m, m> S;
@@ -77,8 +81,6 @@ LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<
   gain = X.template leftCols<n>();
   alpha = X.col(n);
 
-  Eigen::Matrix<Scalar, n, n> F;
-  Eigen::Matrix<Scalar, n, 1> beta;
   closed_loop(lin, gain, alpha, F, beta);
 
   // zeta_i = F'(zeta_i' + Z_i' beta) + l_i + P_i'(R_ii alpha_i - r_i)
@@ -114,6 +116,15 @@ LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<
       }
   });
   return result;
+}
+
+template <typename P>
+LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                                ValueFunctions<P>& V /* in: k+1, out: k */, Gain<P>& gain,
+                                Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  Eigen::Matrix<typename P::Scalar, P::n, P::n> F;
+  Eigen::Matrix<typename P::Scalar, P::n, 1> beta;
+  return lq_coupled_step(lin, quad, V, gain, alpha, F, beta);
 }
 
 }  // namespace vigil::planner

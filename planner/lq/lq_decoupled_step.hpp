@@ -52,21 +52,19 @@ unsigned coupled_players(const QuadraticModel<P>& quad, const ValueFunctions<P>&
   return joint;
 }
 
-// Player i's value function on block j, from the block-diagonal strategy:
-// F_j = A_j - b_j P_jj, beta_j = -b_j alpha_j,
+// Player i's value function on block j, from the block-diagonal strategy's
+// closed loop there, F_j = A_j - b_j P_jj and beta_j = -b_j alpha_j:
 //   zeta_i[j] = F_j'(zeta_i[j] + Z_i[j,j] beta_j) + l_i[j] (+ P_ii'(R_ii alpha_i - r_i), j = i)
 //   Z_i[j,j]  = F_j' Z_i[j,j] F_j + Q_i[j,j]                (+ P_ii' R_ii P_ii, j = i)
-template <typename P, int i, int j>
-void decoupled_block_update(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
-                            ValueFunctions<P>& V, const Gain<P>& gain,
-                            const Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+template <typename P, int i, int j, typename Fj, typename Bj>
+void decoupled_block_update(const QuadraticModel<P>& quad, ValueFunctions<P>& V,
+                            const Gain<P>& gain,
+                            const Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha, const Fj& F,
+                            const Bj& beta) {
   using Scalar = typename P::Scalar;
   constexpr int oj = P::state_offset[j], cj = P::control_offset[j];
   constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
-  const auto& bj = std::get<j>(lin.B);
   const auto Pj = gain.template block<mj, nj>(cj, oj);
-  const Eigen::Matrix<Scalar, nj, nj> F = std::get<j>(lin.A) - bj.lazyProduct(Pj);
-  const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
   auto Z = V.Z[i].template block<nj, nj>(oj, oj);
   auto zeta = V.zeta[i].template segment<nj>(oj);
   const Eigen::Matrix<Scalar, nj, 1> carried = zeta + Z.lazyProduct(beta);
@@ -92,6 +90,22 @@ void decoupled_block_update(const LinearModel<P>& lin, const QuadraticModel<P>& 
       if constexpr (j == i) z += Pj.col(r).dot(RP.col(c));
       Z(r, c) = Z(c, r) = z;
     }
+}
+
+// Every player's value function on player j's block, where j's strategy
+// acts on its own block only: j's closed loop there, once, then each value.
+template <typename P, int j>
+void decoupled_block_values(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
+                            ValueFunctions<P>& V, const Gain<P>& gain,
+                            const Eigen::Matrix<typename P::Scalar, P::m, 1>& alpha) {
+  using Scalar = typename P::Scalar;
+  constexpr int oj = P::state_offset[j], cj = P::control_offset[j];
+  constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
+  const auto& bj = std::get<j>(lin.B);
+  const Eigen::Matrix<Scalar, nj, nj> F =
+      std::get<j>(lin.A) - bj.lazyProduct(gain.template block<mj, nj>(cj, oj));
+  const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
+  static_for<P::N>([&](auto I) { decoupled_block_update<P, I, j>(quad, V, gain, alpha, F, beta); });
 }
 
 // Player i's strategy when nothing couples it to another player: its own
@@ -140,9 +154,7 @@ bool lq_decoupled_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
   });
   if (!well_posed) return false;
 
-  static_for<N>([&](auto I) {
-    static_for<N>([&](auto J) { decoupled_block_update<P, I, J>(lin, quad, V, gain, alpha); });
-  });
+  static_for<N>([&](auto J) { decoupled_block_values<P, J>(lin, quad, V, gain, alpha); });
   return true;
 }
 

@@ -169,7 +169,10 @@ bool lq_grouped_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad, V
   gather_group_game<P, Mask>(lin, quad, V, lin_g, quad_g, V_g);
   Gain<G> gain_g;
   Eigen::Matrix<Scalar, G::m, 1> alpha_g;
-  result.regularised = lq_coupled_step(lin_g, quad_g, V_g, gain_g, alpha_g).regularised;
+  Eigen::Matrix<Scalar, G::n, G::n> F_g;  // the group's closed loop
+  Eigen::Matrix<Scalar, G::n, 1> beta_g;
+  result.regularised =
+      lq_coupled_step(lin_g, quad_g, V_g, gain_g, alpha_g, F_g, beta_g).regularised;
   result.joint = Mask;
   static_for<G::N>([&](auto A) {
     constexpr int a = member[A], ca = P::control_offset[a];
@@ -184,16 +187,11 @@ bool lq_grouped_step(const LinearModel<P>& lin, const QuadraticModel<P>& quad, V
     scatter_group<P, Mask>(V_g.zeta[A], V.zeta[a]);
   });
 
-  Eigen::Matrix<Scalar, G::n, G::n> F_g;
-  Eigen::Matrix<Scalar, G::n, 1> beta_g;
-  closed_loop(lin_g, gain_g, alpha_g, F_g, beta_g);
   static_for<N>([&](auto I) {
     if constexpr (!in_group(Mask, I)) carry_outsider_value<P, Mask, I>(quad, F_g, beta_g, V);
   });
-  static_for<N>([&](auto I) {
-    static_for<N>([&](auto J) {
-      if constexpr (!in_group(Mask, J)) decoupled_block_update<P, I, J>(lin, quad, V, gain, alpha);
-    });
+  static_for<N>([&](auto J) {
+    if constexpr (!in_group(Mask, J)) decoupled_block_values<P, J>(lin, quad, V, gain, alpha);
   });
   return true;
 }
