@@ -29,7 +29,8 @@ bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps
                                    const planner::ServiceHook& service = {}) {
   using P = typename Spec::P;
   steps = std::min(steps, P::K);
-  planner::control::predict_benign(spec, steps, prediction, service);
+  // Only the others' part of the prediction is read: the ego's controls are zero.
+  planner::control::predict_benign(spec, steps, typename Spec::Scalar(0), prediction, service);
   for (int r = 0; r < spec.num_rows; ++r) {
     const auto& row = spec.rows[r];
     if (row.owner != 0 || row.kind != planner::RowKind::proximity) continue;

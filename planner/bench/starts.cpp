@@ -1,7 +1,7 @@
 // vigil-starts: one game at one T_adv, solved from a grid of first
 // strategies instead of the cold start. The ego brakes at B m/s^2 to a stop
 // (0: holds its speed) while steering to a line L m right of its lane's
-// centre; everyone else settles as in the cold start. An ILQ game solve
+// centre; everyone else settles (ColdStart::settle). An ILQ game solve
 // finds a local equilibrium near where it starts, so a game whose cold
 // solve ends `infeasible` may still have a plan from another start; this
 // tool looks. Prints numbers; asserts nothing; deterministic.

@@ -1,8 +1,9 @@
 #pragma once
 // What the other road users do if nobody is hostile: each keeps its own lane
 // at a given speed (lane_keeping.hpp). The kinematic plant drives its
-// cooperative agents so, and the firmware predicts the others so when it
-// judges a plan the game could not make feasible.
+// cooperative agents so, the firmware predicts the others so when it judges
+// a plan the game could not make feasible, and a cold solve can start from
+// the others doing so (ColdStart::others_keep_lanes).
 #include "planner/control/lane_keeping.hpp"
 #include "planner/core/static_for.hpp"
 #include "planner/solver/deadline.hpp"
@@ -29,22 +30,28 @@ typename Spec::P::template Model<I>::Control keep_lane_control(
 }
 
 // x[0..steps] from spec.x0 with every player but the ego keeping its lane at
-// the speed it has at x0 (the ego's part of x is not meaningful). Same
-// steps and integrator as the game. `service` is called as in a solver
-// rollout (a firmware serves its command ticks there).
+// the speed it has at x0, and the ego settling at ego_settle_rate_per_s
+// (its model's settling_gain; 0 holds its controls at zero). Same steps and
+// integrator as the game. `service` is called as in a solver rollout (a
+// firmware serves its command ticks there).
 template <typename Spec, typename Traj>
-void predict_benign(const Spec& spec, int steps, Traj& out, const ServiceHook& service = {}) {
+void predict_benign(const Spec& spec, int steps, typename Spec::Scalar ego_settle_rate_per_s,
+                    Traj& out, const ServiceHook& service = {}) {
   using P = typename Spec::P;
+  using Ego = typename P::template Model<0>;
+  const auto ego_gain = Ego::settling_gain(ego_settle_rate_per_s);
   out.x[0] = spec.x0;
   for (int k = 0; k < steps; ++k) {
     service.at_step(k);
-    out.u[k].setZero();
     static_for<P::N>([&](auto I) {
       constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
       using M = typename P::template Model<i>;
-      if constexpr (i > 0)
-        out.u[k].template segment<M::kControls>(ci) = keep_lane_control<i>(
-            spec, out.x[k].template segment<M::kStates>(oi), double(spec.x0(oi + 3)));
+      const auto xi = out.x[k].template segment<M::kStates>(oi);
+      if constexpr (i == 0)
+        out.u[k].template segment<M::kControls>(ci) = -ego_gain * xi;
+      else
+        out.u[k].template segment<M::kControls>(ci) =
+            keep_lane_control<i>(spec, xi, double(spec.x0(oi + 3)));
     });
     joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr));
   }

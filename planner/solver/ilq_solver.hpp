@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/control/benign_prediction.hpp"
 #include "planner/core/status.hpp"
 #include "planner/lq/lq_feedback_nash.hpp"
 #include "planner/solver/constraint_state.hpp"
@@ -29,13 +30,12 @@ class IlqSolver {
   using Stats = SolveStats<Scalar, P::N, MaxMerit>;
   static constexpr int K = P::K, N = P::N;
 
-  // Cold start: zero multipliers, and every player settles (u = -G x with
-  // each model's settling_gain: wheels straightened, speed held), the
-  // operating point nearest "nobody does anything" from a moving state.
+  // Cold start: zero multipliers, from the operating point opt.cold_start
+  // names (by default every player settles: wheels straightened, speed
+  // held).
   template <typename Deadline = NoDeadline>
   static const Stats& solve(const Spec& spec, WS& ws, const Options& opt,
                             Deadline&& deadline = {}) {
-    cold_start(ws, opt);
     return run(spec, ws, opt, deadline, false);
   }
 
@@ -65,8 +65,10 @@ class IlqSolver {
   }
 
  private:
-  // The settling strategy about a zero plan, zero multipliers.
-  static void cold_start(WS& ws, const Options& opt) {
+  // The cold start's plan, with the settling gains about it (so the first
+  // rollout is the plan itself), and zero multipliers. Settling is that
+  // strategy about a zero plan.
+  static void cold_start(const Spec& spec, WS& ws, const Options& opt, const ServiceHook& service) {
     ws.gain[0].setZero();
     static_for<N>([&](auto I) {
       constexpr int i = I, oi = P::state_offset[i], ci = P::control_offset[i];
@@ -74,10 +76,12 @@ class IlqSolver {
       ws.gain[0].template block<M::kControls, M::kStates>(ci, oi) =
           M::settling_gain(opt.settle_rate_per_s);
     });
-    for (int k = 0; k <= K; ++k) ws.solution.x[k].setZero();
-    for (int k = 0; k < K; ++k) {
-      ws.solution.u[k].setZero();
-      ws.gain[k] = ws.gain[0];
+    for (int k = 0; k < K; ++k) ws.gain[k] = ws.gain[0];
+    if (opt.cold_start == ColdStart::others_keep_lanes) {
+      control::predict_benign(spec, K, opt.settle_rate_per_s, ws.solution, service);
+    } else {
+      for (int k = 0; k <= K; ++k) ws.solution.x[k].setZero();
+      for (int k = 0; k < K; ++k) ws.solution.u[k].setZero();
     }
     for (auto& row : ws.lambda) row.fill(Scalar(0));
   }
@@ -275,17 +279,18 @@ class IlqSolver {
       ws.has_solution = false;
       return st;
     }
-    // Operating point: the given strategy (the settling one for a cold
+    // Operating point: the given strategy (the cold start's for a cold
     // start) from x_0. The stiff gains of a plan solved near its penalty cap
     // can turn a small move of x_0 into a rollout that leaves for hundreds of
     // metres (oncoming, T_adv = 2.5 s in SIL: a violation of 1,091 m, then
     // no step inside the trust region); such a strategy is no warm start.
     for (int k = 0; k < K; ++k) ws.alpha[k].setZero();
+    if (!warm) cold_start(spec, ws, opt, service);
     bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
     if (warm && (!rolled || max_change(ws.candidate, ws.solution) > opt.trust_radius)) {
       st.warm_dropped = true;
       warm = false;
-      cold_start(ws, opt);
+      cold_start(spec, ws, opt, service);
       rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
     }
     if (!rolled) {

@@ -1,7 +1,24 @@
 #pragma once
 // Tuning of the ILQ iteration and the augmented Lagrangian (math.md §5, §6).
 
+#include <cstdint>
+
 namespace vigil::planner {
+
+// The operating point a cold solve starts from, with zero multipliers.
+enum class ColdStart : std::uint8_t {
+  // Every player settles (u = -G x with each model's settling_gain): wheels
+  // straightened, speed held. The nearest to "nobody does anything".
+  settle,
+  // The firmware's benign prediction (planner/control/benign_prediction.hpp):
+  // every other player keeps its own lane at the speed it has at x_0, and
+  // the ego settles. Settling leaves the intersection's left turner going
+  // straight on, 86 m out of its lane; from this start the intersection's
+  // cold solves take 15 % fewer iterations (0.5 s: 99 instead of 183), but
+  // the warm re-solve after the one at T_adv = 0 takes 19 instead of 10,
+  // past its 8 ms target, so it is not the default (planner/EXPERIMENTS.md).
+  others_keep_lanes,
+};
 
 template <typename Scalar>
 struct SolverOptions {
@@ -47,10 +64,11 @@ struct SolverOptions {
   // A row's mu grows only when its violation did not shrink by this factor.
   Scalar violation_shrink = Scalar(0.25);
   Scalar divergence_bound = Scalar(1e6);  // |x| beyond this counts as diverged
-  // Cold start: every player's actuator states (a car's steering angle and
+  ColdStart cold_start = ColdStart::settle;
+  // Settling: every player's actuator states (a car's steering angle and
   // acceleration) decay at this rate (1/s) instead of being held, so a start
   // with the wheels turned does not roll out as a circle for the whole
-  // horizon. 0 holds them (pure coasting).
+  // horizon. 0 holds them (pure coasting). Either cold start's first gains.
   Scalar settle_rate_per_s = Scalar(2);
 };
 

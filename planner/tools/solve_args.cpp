@@ -15,7 +15,8 @@ const char* const kSolveUsage =
     "       vigil-solve --dump-scenario oncoming|intersection [--t-adv SECONDS] --out "
     "SCENARIO.json\n"
     "solver options: --max-iterations N, --tol-x M (convergence step, m, rad, m/s),\n"
-    "                --polish-step-floor ETA (in (0, 1]; 1: no relaxed steps)\n";
+    "                --polish-step-floor ETA (in (0, 1]; 1: no relaxed steps),\n"
+    "                --cold-start settle|others-keep-lanes (the first plan of a cold solve)\n";
 
 namespace {
 
@@ -74,6 +75,11 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
       if (!parse_double(value, args.polish_step_floor) || !(args.polish_step_floor > 0) ||
           args.polish_step_floor > 1)
         return "--polish-step-floor needs a number in (0, 1], got \"" + std::string(value) + "\"";
+    } else if (flag == "--cold-start") {
+      const std::string start = value;
+      if (start != "settle" && start != "others-keep-lanes")
+        return "--cold-start is settle or others-keep-lanes, got \"" + start + "\"";
+      args.others_keep_lanes = start == "others-keep-lanes";
     } else if (flag == "--out") {
       args.out = value;
     } else {

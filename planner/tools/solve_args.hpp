@@ -14,9 +14,10 @@ struct SolveArgs {
   int steps = 150;
   std::string warm_start;  // empty: cold start
   std::string out;
-  int max_iterations = 0;        // 0: the solver's default
-  double tol_x = 0;              // 0: the solver's default (m, rad, m/s)
-  double polish_step_floor = 0;  // 0: the solver's default; 1: no relaxed steps
+  int max_iterations = 0;          // 0: the solver's default
+  double tol_x = 0;                // 0: the solver's default (m, rad, m/s)
+  double polish_step_floor = 0;    // 0: the solver's default; 1: no relaxed steps
+  bool others_keep_lanes = false;  // cold start: the others keep their lanes (ColdStart)
 };
 
 // Returns an empty string on success or the reason the arguments are wrong.

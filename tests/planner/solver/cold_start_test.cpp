@@ -1,12 +1,16 @@
-// The cold start's operating point (IlqSolver::solve): every player settles
-// (wheels straightened and acceleration to zero at settle_rate_per_s, speed
-// held) instead of coasting with its actuator states frozen. A start with
-// the wheels turned then rolls out as a lane-long drift, not as a circle for
-// the whole horizon, and cold solves from states along a moving plan (what a
-// receding horizon restarts from after a failed solve) converge.
+// The cold start's operating point (IlqSolver::solve). ColdStart::settle,
+// the default, has every player settle (wheels straightened and acceleration to zero at
+// settle_rate_per_s, speed held) instead of coasting with its actuator
+// states frozen: a start with the wheels turned then rolls out as a
+// lane-long drift, not as a circle for the whole horizon. From either,
+// cold solves from states along a moving plan (what a receding horizon
+// restarts from after a failed solve) converge. ColdStart::others_keep_lanes
+// has every player but the ego keep its lane at the speed it has at x_0,
+// and the ego settle (the firmware's benign prediction).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
@@ -24,8 +28,10 @@ using Intersection = scenario::IntersectionSpec<double, 150>;
 template <typename Spec>
 const Trajectory<typename Spec::P>& operating_point(const Spec& spec,
                                                     typename IlqSolver<Spec>::WS& ws,
-                                                    double settle_rate_per_s) {
+                                                    double settle_rate_per_s,
+                                                    ColdStart start = ColdStart::settle) {
   SolverOptions<double> opt;
+  opt.cold_start = start;
   opt.max_iterations = 0;
   opt.settle_rate_per_s = settle_rate_per_s;
   IlqSolver<Spec>::solve(spec, ws, opt);
@@ -64,33 +70,79 @@ TEST(ColdStart, SettlingChangesNothingFromRest) {
   // start, bit for bit, and so is the solve.
   static IlqSolver<Oncoming>::WS a, b;
   const Oncoming spec = scenario::oncoming<double, 150>(0);
-  SolverOptions<double> coast;
+  SolverOptions<double> settle;
+  settle.cold_start = ColdStart::settle;
+  SolverOptions<double> coast = settle;
   coast.settle_rate_per_s = 0.0;
-  const auto& sa = IlqSolver<Oncoming>::solve(spec, a, SolverOptions<double>{});
+  const auto& sa = IlqSolver<Oncoming>::solve(spec, a, settle);
   const auto& sb = IlqSolver<Oncoming>::solve(spec, b, coast);
   EXPECT_EQ(sa.iterations, sb.iterations);
   for (int k = 0; k <= Oncoming::P::K; ++k)
     EXPECT_TRUE(a.solution.x[k] == b.solution.x[k]) << "step " << k;
 }
 
+// The worst lane row of the first operating point, over steps 1..K (m).
+template <typename Spec>
+double worst_lane_row_m(const Spec& spec, const Trajectory<typename Spec::P>& traj) {
+  double worst = -1e300;
+  for (int r = 0; r < spec.num_rows; ++r) {
+    if (spec.rows[r].kind != RowKind::lane) continue;
+    for (int k = 1; k <= Spec::P::K; ++k)
+      worst = std::max(worst, double(constraint_value(spec, spec.rows[r], traj.x[k]).value));
+  }
+  return worst;
+}
+
+TEST(ColdStart, TheOthersKeepTheirLanesAndTheEgoSettles) {
+  // Settling drives the intersection's left turner straight on, 86 m past
+  // its lane row at the worst step; others_keep_lanes has every other player follow
+  // its own lane at the speed it has at x_0, and the worst row is broken by
+  // 3.1 m where the lane keeper (a plain tracker, not the game) runs wide
+  // of the turn. The ego, started 1 m left of its lane's centre, settles:
+  // it holds that line instead of being steered back.
+  static IlqSolver<Intersection>::WS ws;
+  Intersection spec = scenario::intersection<double, 150>(0);
+  constexpr int K = Intersection::P::K;
+  const double settled_m = worst_lane_row_m(spec, operating_point(spec, ws, 2.0));
+  const double kept_m =
+      worst_lane_row_m(spec, operating_point(spec, ws, 2.0, ColdStart::others_keep_lanes));
+  EXPECT_GT(settled_m, 50.0);
+  EXPECT_LT(kept_m, 5.0);
+
+  spec.x0(0) -= 1.0;  // ego p_x, m: its lane runs along +y
+  const auto& kept = operating_point(spec, ws, 2.0, ColdStart::others_keep_lanes);
+  EXPECT_DOUBLE_EQ(kept.x[K](0), spec.x0(0));
+  static_for<Intersection::P::N>([&](auto I) {
+    constexpr int o = Intersection::P::state_offset[I];
+    EXPECT_NEAR(kept.x[K](o + 3), spec.x0(o + 3), 0.05) << "player " << int(I);
+  });
+}
+
 TEST(ColdStart, ConvergesFromStatesAlongItsOwnPlan) {
   // Intersection, T_adv = 1 s: cold solves from the converged plan's x_k,
   // k = 1..10, where every car is steering and accelerating. Coasting
   // converged from 1 of the 10 (the ego's frozen steering angle made the
-  // first rollout a circle); settling converges from 8.
+  // first rollout a circle); settling converged from 8 when this test was
+  // written. Today both cold starts converge from all 10.
   static IlqSolver<Intersection>::WS plan, ws;
   const Intersection spec = scenario::intersection<double, 150>(10);
-  const SolverOptions<double> opt;
-  ASSERT_EQ(IlqSolver<Intersection>::solve(spec, plan, opt).status, SolveStatus::converged);
-  int converged = 0;
-  for (int k = 1; k <= 10; ++k) {
-    Intersection from = spec;
-    from.x0 = plan.solution.x[k];
-    const auto& st = IlqSolver<Intersection>::solve(from, ws, opt);
-    EXPECT_TRUE(test::solution_is_finite(ws)) << "k = " << k;
-    converged += st.status == SolveStatus::converged;
+  ASSERT_EQ(IlqSolver<Intersection>::solve(spec, plan, SolverOptions<double>{}).status,
+            SolveStatus::converged);
+  for (const ColdStart start : {ColdStart::others_keep_lanes, ColdStart::settle}) {
+    SolverOptions<double> opt;
+    opt.cold_start = start;
+    int converged = 0;
+    for (int k = 1; k <= 10; ++k) {
+      Intersection from = spec;
+      from.x0 = plan.solution.x[k];
+      const auto& st = IlqSolver<Intersection>::solve(from, ws, opt);
+      EXPECT_TRUE(test::solution_is_finite(ws)) << "k = " << k;
+      converged += st.status == SolveStatus::converged;
+    }
+    EXPECT_GE(converged, 7) << (start == ColdStart::settle ? "settle" : "others_keep_lanes");
+    std::printf("%s: %d of 10 converged\n",
+                start == ColdStart::settle ? "settle" : "others_keep_lanes", converged);
   }
-  EXPECT_GE(converged, 7);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@ add_test(NAME vigil-solve.intersection-file-is-a-rollout
   COMMAND sh -c "'${solve}' --scenario intersection --t-adv 0.5 --steps 100 --out '${out}/in.json' && ${check} '${out}/in.json'")
 add_test(NAME vigil-solve.warm-start-from-own-file
   COMMAND sh -c "'${solve}' --scenario oncoming --t-adv 0 --out '${out}/w0.json' && '${solve}' --scenario oncoming --t-adv 0 --warm-start '${out}/w0.json' --out '${out}/w1.json' && ${check} '${out}/w1.json' --expect-status converged")
+add_test(NAME vigil-solve.cold-start-others-keep-lanes
+  COMMAND sh -c "'${solve}' --scenario intersection --t-adv 0.5 --cold-start others-keep-lanes --out '${out}/keep.json' && ${check} '${out}/keep.json' --expect-status converged")
 set_tests_properties(vigil-solve.oncoming-file-is-a-rollout vigil-solve.intersection-file-is-a-rollout
-  vigil-solve.warm-start-from-own-file PROPERTIES LABELS solver)
+  vigil-solve.warm-start-from-own-file vigil-solve.cold-start-others-keep-lanes PROPERTIES LABELS solver)
 
 # Each bad command line must fail with exit code 2 and say what is wrong.
 function(vigil_solve_rejects name pattern)
@@ -28,6 +30,7 @@ vigil_solve_rejects(steps "--steps must be 100 or 150" --scenario oncoming --t-a
 vigil_solve_rejects(missing-warm-file "cannot open warm-start file" --scenario oncoming --t-adv 0 --warm-start /nonexistent.json --out ${out}/x.json)
 vigil_solve_rejects(unknown-option "unknown option --fast" --fast 1)
 vigil_solve_rejects(zero-tol-x "--tol-x needs a positive number" --scenario oncoming --t-adv 0 --tol-x 0 --out x.json)
+vigil_solve_rejects(cold-start "--cold-start is settle or others-keep-lanes" --scenario oncoming --t-adv 0 --cold-start lanes --out x.json)
 vigil_solve_rejects(step-floor-above-1 "--polish-step-floor needs a number in (0, 1]" --scenario oncoming --t-adv 0 --polish-step-floor 2 --out x.json)
 
 # Scenario files (README "Scenario files"). The checked-in files are what
