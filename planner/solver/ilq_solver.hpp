@@ -89,18 +89,25 @@ class IlqSolver {
   // x_k from x_0 under u_k = ref.u_k - P_k (x_k - ref.x_k) - eta alpha_k,
   // into ws.candidate, keeping its stages (ws.stages) for the sweep if it is
   // accepted (accept_candidate). False when the rollout leaves the finite,
-  // bounded region.
+  // bounded region, or moves some x_k by more than `radius` from ref.x_k:
+  // such a trial is rejected anyway, so it stops there (a cut step's trial
+  // rollouts were ~7 % of a cold intersection solve). `change` is then
+  // max_k |x_k - ref.x_k| over the whole rollout.
   static bool rollout(const Spec& spec, WS& ws, const Trajectory<P>& ref, Scalar eta, Scalar bound,
-                      const ServiceHook& service) {
+                      Scalar radius, const ServiceHook& service, Scalar& change) {
     Trajectory<P>& out = ws.candidate;
     ws.stages_match_solution = false;
     out.x[0] = spec.x0;
+    change = (out.x[0] - ref.x[0]).cwiseAbs().maxCoeff();
+    if (!(change <= radius)) return false;
     for (int k = 0; k < K; ++k) {
       service.at_step(k);
       out.u[k] = ref.u[k] - ws.gain[k].lazyProduct(out.x[k] - ref.x[k]) - eta * ws.alpha[k];
       joint_step(spec, out.x[k], out.u[k], out.x[k + 1], static_cast<LinearModel<P>*>(nullptr),
                  &ws.stages[k]);
       if (!out.x[k + 1].allFinite() || out.x[k + 1].cwiseAbs().maxCoeff() > bound) return false;
+      change = std::max(change, (out.x[k + 1] - ref.x[k + 1]).cwiseAbs().maxCoeff());
+      if (change > radius) return false;
     }
     return true;
   }
@@ -155,12 +162,6 @@ class IlqSolver {
     for (int k = 0; k <= K; ++k) ws.solution.x[k].swap(ws.candidate.x[k]);
     for (int k = 0; k < K; ++k) ws.solution.u[k].swap(ws.candidate.u[k]);
     ws.stages_match_solution = true;
-  }
-
-  static Scalar max_change(const Trajectory<P>& a, const Trajectory<P>& b) {
-    Scalar d = Scalar(0);
-    for (int k = 0; k <= K; ++k) d = std::max(d, (a.x[k] - b.x[k]).cwiseAbs().maxCoeff());
-    return d;
   }
 
   static void keep_if_best(WS& ws, Scalar violation) {
@@ -232,9 +233,9 @@ class IlqSolver {
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
           if (h > 0) ++st.backtracks;
           if (deadline.expired()) return Inner::deadline;
-          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, service)) continue;
-          change = max_change(ws.candidate, ws.solution);
-          if (change > opt.trust_radius) continue;
+          if (!rollout(spec, ws, ws.solution, eta, opt.divergence_bound, opt.trust_radius, service,
+                       change))
+            continue;
           candidate_violation =
               max_violation(spec, ws.candidate, 1, static_cast<Rows*>(nullptr)).max;
           if (candidate_violation <= ceiling) {
@@ -286,12 +287,16 @@ class IlqSolver {
     // no step inside the trust region); such a strategy is no warm start.
     for (int k = 0; k < K; ++k) ws.alpha[k].setZero();
     if (!warm) cold_start(spec, ws, opt, service);
-    bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
-    if (warm && (!rolled || max_change(ws.candidate, ws.solution) > opt.trust_radius)) {
+    constexpr Scalar kAnyChange = std::numeric_limits<Scalar>::infinity();
+    Scalar change = Scalar(0);
+    bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, kAnyChange,
+                          service, change);
+    if (warm && (!rolled || change > opt.trust_radius)) {
       st.warm_dropped = true;
       warm = false;
       cold_start(spec, ws, opt, service);
-      rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, service);
+      rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, kAnyChange, service,
+                       change);
     }
     if (!rolled) {
       st.status = SolveStatus::diverged;
