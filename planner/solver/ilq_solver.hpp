@@ -90,8 +90,9 @@ class IlqSolver {
   // into ws.candidate, keeping its stages (ws.stages) for the sweep if it is
   // accepted (accept_candidate). False when the rollout leaves the finite,
   // bounded region, or moves some x_k by more than `radius` from ref.x_k:
-  // such a trial is rejected anyway, so it stops there (a cut step's trial
-  // rollouts were ~7 % of a cold intersection solve). `change` is then
+  // such a trial is rejected anyway, so it stops there (3 % fewer
+  // instructions on the cold intersection, 29 % on oncoming at T_adv 2.5 s,
+  // whose steps are cut 3.5 times each). `change` is then
   // max_k |x_k - ref.x_k| over the whole rollout.
   static bool rollout(const Spec& spec, WS& ws, const Trajectory<P>& ref, Scalar eta, Scalar bound,
                       Scalar radius, const ServiceHook& service, Scalar& change) {
