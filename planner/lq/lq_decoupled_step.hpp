@@ -52,6 +52,29 @@ unsigned coupled_players(const QuadraticModel<P>& quad, const ValueFunctions<P>&
   return joint;
 }
 
+// A value carried back through a closed loop (F, beta) on states where its
+// owner's own strategy does not act (another player's block, or a group's
+// states for a player outside it):
+//   zeta <- F'(zeta + Z beta) + l,   Z <- F' Z F + Q
+// with Z's upper triangle formed and mirrored, as the coupled step does.
+// Z and zeta may be blocks of a larger matrix.
+template <typename Fm, typename Bv, typename Qm, typename Lv, typename Zm, typename Zv>
+void carry_value(const Fm& F, const Bv& beta, const Qm& Q, const Lv& l,
+                 const Eigen::MatrixBase<Zm>& Z_, const Eigen::MatrixBase<Zv>& zeta_) {
+  using Scalar = typename Zm::Scalar;
+  constexpr int n = Zm::RowsAtCompileTime;
+  // Eigen's idiom for writing through an expression (a block) passed by const ref.
+  auto& Z = const_cast<Eigen::MatrixBase<Zm>&>(Z_);
+  auto& zeta = const_cast<Eigen::MatrixBase<Zv>&>(zeta_);
+  const Eigen::Matrix<Scalar, n, 1> carried = zeta + Z.lazyProduct(beta);
+  zeta = F.transpose().lazyProduct(carried) + l;
+  Eigen::Matrix<Scalar, n, n> ZF =
+      Eigen::Matrix<Scalar, n, n>::Zero();  // GCC 12 cannot see column_product fill it
+  column_product(Z, F, ZF);
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r <= c; ++r) Z(r, c) = Z(c, r) = Q(r, c) + F.col(r).dot(ZF.col(c));
+}
+
 // Player i's value function on block j, from the block-diagonal strategy's
 // closed loop there, F_j = A_j - b_j P_jj and beta_j = -b_j alpha_j:
 //   zeta_i[j] = F_j'(zeta_i[j] + Z_i[j,j] beta_j) + l_i[j] (+ P_ii'(R_ii alpha_i - r_i), j = i)
@@ -64,32 +87,20 @@ void decoupled_block_update(const QuadraticModel<P>& quad, ValueFunctions<P>& V,
   using Scalar = typename P::Scalar;
   constexpr int oj = P::state_offset[j], cj = P::control_offset[j];
   constexpr int nj = P::state_dim[j], mj = P::control_dim[j];
-  const auto Pj = gain.template block<mj, nj>(cj, oj);
   auto Z = V.Z[i].template block<nj, nj>(oj, oj);
   auto zeta = V.zeta[i].template segment<nj>(oj);
-  const Eigen::Matrix<Scalar, nj, 1> carried = zeta + Z.lazyProduct(beta);
-  Eigen::Matrix<Scalar, nj, 1> zeta_k =
-      F.transpose().lazyProduct(carried) + quad.l[i].template segment<nj>(oj);
-  Eigen::Matrix<Scalar, nj, nj> ZF =
-      Eigen::Matrix<Scalar, nj, nj>::Zero();  // GCC 12 cannot see column_product fill it
-  column_product(Z, F, ZF);
-  Eigen::Matrix<Scalar, mj, nj> RP;
-  if constexpr (j == i) {
+  carry_value(F, beta, quad.Q[i].template block<nj, nj>(oj, oj), quad.l[i].template segment<nj>(oj),
+              Z, zeta);
+  if constexpr (j == i) {  // player i's own strategy acts on its own block
+    const auto Pj = gain.template block<mj, nj>(cj, oj);
     const auto Ri = quad.R.template segment<mj>(cj);
     const Eigen::Matrix<Scalar, mj, 1> own =
         Ri.cwiseProduct(alpha.template segment<mj>(cj)) - quad.r.template segment<mj>(cj);
-    zeta_k += Pj.transpose().lazyProduct(own);
-    RP = Ri.asDiagonal() * Pj;
+    zeta += Pj.transpose().lazyProduct(own);
+    const Eigen::Matrix<Scalar, mj, nj> RP = Ri.asDiagonal() * Pj;
+    for (int c = 0; c < nj; ++c)
+      for (int r = 0; r <= c; ++r) Z(r, c) = Z(c, r) = Z(r, c) + Pj.col(r).dot(RP.col(c));
   }
-  zeta = zeta_k;
-  // Z_k = F' Z F + Q (+ P' R P): the upper triangle, mirrored, as the coupled step.
-  const auto Q = quad.Q[i].template block<nj, nj>(oj, oj);
-  for (int c = 0; c < nj; ++c)
-    for (int r = 0; r <= c; ++r) {
-      Scalar z = Q(r, c) + F.col(r).dot(ZF.col(c));
-      if constexpr (j == i) z += Pj.col(r).dot(RP.col(c));
-      Z(r, c) = Z(c, r) = z;
-    }
 }
 
 // Every player's value function on player j's block, where j's strategy

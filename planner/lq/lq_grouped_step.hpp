@@ -122,19 +122,13 @@ void carry_outsider_value(const QuadraticModel<P>& quad, const Fg& F, const Bg& 
   using Scalar = typename P::Scalar;
   constexpr int ng = Group<P, Mask>::n;
   Eigen::Matrix<Scalar, ng, ng> Z, Q;
-  Eigen::Matrix<Scalar, ng, ng> ZF =
-      Eigen::Matrix<Scalar, ng, ng>::Zero();  // GCC 12 cannot see column_product fill it
   Eigen::Matrix<Scalar, ng, 1> zeta, l;
   gather_group<P, Mask>(V.Z[i], Z);
   gather_group<P, Mask>(V.zeta[i], zeta);
   gather_group<P, Mask>(quad.Q[i], Q);
   gather_group<P, Mask>(quad.l[i], l);
-  const Eigen::Matrix<Scalar, ng, 1> carried = zeta + Z.lazyProduct(beta);
-  zeta = F.transpose().lazyProduct(carried) + l;
-  column_product(Z, F, ZF);
-  for (int c = 0; c < ng; ++c)  // the upper triangle, mirrored, as the coupled step
-    for (int r = 0; r <= c; ++r) Q(r, c) = Q(c, r) = Q(r, c) + F.col(r).dot(ZF.col(c));
-  scatter_group<P, Mask>(Q, V.Z[i]);
+  carry_value(F, beta, Q, l, Z, zeta);
+  scatter_group<P, Mask>(Z, V.Z[i]);
   scatter_group<P, Mask>(zeta, V.zeta[i]);
 }
 
