@@ -10,10 +10,13 @@
 namespace vigil::planner {
 
 // c(x) of row `row` with its gradient in `c.grad` (c.value is c itself).
+// `lane_point`, when given, is the nearest point of the owner's lane to its
+// position, as term_residuals takes it.
 template <typename Spec>
-Residual<typename Spec::Scalar> constraint_value(const Spec& spec,
-                                                 const ConstraintRow<typename Spec::Scalar>& row,
-                                                 const typename Spec::P::State& x) {
+Residual<typename Spec::Scalar> constraint_value(
+    const Spec& spec, const ConstraintRow<typename Spec::Scalar>& row,
+    const typename Spec::P::State& x,
+    const NearestPoint<typename Spec::Scalar>* lane_point = nullptr) {
   using Scalar = typename Spec::Scalar;
   using P = typename Spec::P;
   Residual<Scalar> c;
@@ -34,7 +37,7 @@ Residual<typename Spec::Scalar> constraint_value(const Spec& spec,
     }
     case RowKind::lane: {  // c = d_l(p) - d_lane, d_lane = row.bound
       const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
-      const auto near = nearest_point(spec.lanes[row.owner], p);
+      const auto near = lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[row.owner], p);
       c.value = near.distance_m - row.bound;
       if (near.distance_m > Scalar(0)) {
         c.add(oi + kPx, (p(0) - near.q(0)) / near.distance_m);
@@ -69,14 +72,16 @@ Residual<typename Spec::Scalar> constraint_value(const Spec& spec,
 // The owner's augmented-Lagrangian term for one row and step (math.md §5):
 //   1/2 mu max(0, c + lambda/mu)^2 - lambda^2 / (2 mu),
 // added as the residual max(0, c + lambda/mu) with weight mu (Gauss-Newton).
+// True when the hinge is active and the row's residual was added.
 template <typename Scalar, typename Vec, typename Mat>
-void accumulate_penalty(const Residual<Scalar>& c, Scalar lambda, Scalar mu, Scalar& value, Vec* l,
+bool accumulate_penalty(const Residual<Scalar>& c, Scalar lambda, Scalar mu, Scalar& value, Vec* l,
                         Mat* Q) {
   Residual<Scalar> shifted = c;
   shifted.value = c.value + lambda / mu;
   value -= lambda * lambda / (Scalar(2) * mu);
-  if (shifted.value <= Scalar(0)) return;
+  if (shifted.value <= Scalar(0)) return false;
   accumulate(shifted, mu, value, l, Q);
+  return true;
 }
 
 }  // namespace vigil::planner

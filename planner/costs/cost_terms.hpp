@@ -27,9 +27,12 @@ bool term_active(const CostTerm<Scalar>& t, int k, const Window& owner_window) {
 
 // Fills `out` with the residuals of term t at joint state x; none when the
 // term is inactive at this state (the proximity hinge outside d_prox).
+// `lane_point`, when given, is the nearest point of t.player's lane to its
+// position (a caller that also needs it for the lane row finds it once).
 template <typename Spec>
 void term_residuals(const Spec& spec, const CostTerm<typename Spec::Scalar>& t,
-                    const typename Spec::P::State& x, ResidualPair<typename Spec::Scalar>& out) {
+                    const typename Spec::P::State& x, ResidualPair<typename Spec::Scalar>& out,
+                    const NearestPoint<typename Spec::Scalar>* lane_point = nullptr) {
   using Scalar = typename Spec::Scalar;
   using P = typename Spec::P;
   out.count = 0;
@@ -37,7 +40,7 @@ void term_residuals(const Spec& spec, const CostTerm<typename Spec::Scalar>& t,
   switch (t.kind) {
     case TermKind::lane_centre: {
       const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
-      const auto near = nearest_point(spec.lanes[t.player], p);
+      const auto near = lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[t.player], p);
       if (near.interior) {
         // Signed distance n.(p - q): affine across the segment, so exact.
         auto& r = out.next();

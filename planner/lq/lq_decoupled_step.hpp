@@ -36,6 +36,8 @@ unsigned coupled_players(const Mat& M, unsigned joint = 0) {
 
 // The players that some cost term at this step, or some later one, couples:
 // the union over every Q_i and every Z_i'. Zero when all are block diagonal.
+// Q's coupling is the one quadraticise recorded, when it did: scanning the
+// off-diagonal blocks of every Q_i cost 3 % of an intersection solve.
 // z_joint bounds the players the Z_i' couple (the last step's joint: every
 // form of the step leaves Z_i block diagonal outside it); when it is all of
 // them, the bound says nothing and the Z_i' are looked at.
@@ -44,9 +46,10 @@ unsigned coupled_players(const QuadraticModel<P>& quad, const ValueFunctions<P>&
                          unsigned z_joint) {
   constexpr unsigned all = (1u << P::N) - 1;
   const bool look_at_z = z_joint == all;
-  unsigned joint = look_at_z ? 0 : z_joint;
+  const bool q_known = quad.coupling != QuadraticModel<P>::kUnknown;
+  unsigned joint = (look_at_z ? 0 : z_joint) | (q_known ? quad.coupling : 0);
   for (int i = 0; i < P::N && joint != all; ++i) {
-    joint = coupled_players<P>(quad.Q[i], joint);
+    if (!q_known) joint = coupled_players<P>(quad.Q[i], joint);
     if (look_at_z && joint != all) joint = coupled_players<P>(V.Z[i], joint);
   }
   return joint;

@@ -24,8 +24,14 @@ struct QuadraticModel {
   Eigen::Matrix<Scalar, m, 1> R;                 // diag of R_ii, joint order (with regularisation)
   Eigen::Matrix<Scalar, m, 1> r;                 // d g_i / du_i, joint order
   std::array<Scalar, N> value;                   // g_i including penalty terms
+  // The players whose blocks some term of Q couples (bit i for player i), as
+  // the model's builder recorded them while adding the terms; kUnknown when
+  // it did not, and the LQ step then reads them off Q.
+  static constexpr unsigned kUnknown = ~0u;
+  unsigned coupling = kUnknown;
 
   void set_zero() {
+    coupling = kUnknown;
     for (int i = 0; i < N; ++i) {
       Q[i].setZero();
       l[i].setZero();

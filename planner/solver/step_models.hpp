@@ -56,6 +56,20 @@ void joint_linearisation(const Spec& spec, const typename Spec::P::StagePartials
   });
 }
 
+// The players whose blocks a residual's Gauss-Newton term w g g' joins: bit i
+// for each player with a non-zero gradient entry, when there are two or more.
+template <typename P, typename Scalar>
+unsigned couples(const Residual<Scalar>& res) {
+  unsigned players = 0;
+  for (int a = 0; a < res.count; ++a) {
+    if (res.grad[a] == Scalar(0)) continue;
+    int i = 0;
+    while (i + 1 < P::N && res.index[a] >= P::state_offset[i + 1]) ++i;
+    players |= 1u << i;
+  }
+  return (players & (players - 1)) != 0 ? players : 0u;
+}
+
 // Every player's cost model at step k (u == nullptr at the terminal step K).
 // Multipliers and penalties enter only for k >= 1: x_0 is fixed. The
 // penalties hold each row to c + backoff <= 0 (SolverOptions::constraint_backoff).
@@ -69,24 +83,43 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
   q.set_zero();
   const bool grad = order != Order::value;
   const bool hess = order == Order::hessian;
+  unsigned coupling = 0;
+  // A player's lane term and lane row look up the same nearest point.
+  std::array<NearestPoint<Scalar>, P::N> lane_point;
+  unsigned found = 0;
+  const auto lane_point_of = [&](int i) {
+    if ((found & (1u << i)) == 0) {
+      const int oi = P::state_offset[i];
+      lane_point[i] = nearest_point(spec.lanes[i], Eigen::Matrix<Scalar, 2, 1>(x(oi + kPx), x(oi + kPy)));
+      found |= 1u << i;
+    }
+    return &lane_point[i];
+  };
   ResidualPair<Scalar> res;
   for (int t = 0; t < spec.num_terms; ++t) {
     const auto& term = spec.terms[t];
     if (!term_active(term, k, spec.window[term.player])) continue;
-    term_residuals(spec, term, x, res);
-    for (int a = 0; a < res.count; ++a)
+    term_residuals(spec, term, x, res,
+                   term.kind == TermKind::lane_centre ? lane_point_of(term.player) : nullptr);
+    for (int a = 0; a < res.count; ++a) {
       accumulate(res.r[a], term.weight, q.value[term.player], grad ? &q.l[term.player] : nullptr,
                  hess ? &q.Q[term.player] : nullptr);
+      if (term.weight != Scalar(0)) coupling |= couples<P>(res.r[a]);
+    }
   }
   if (lambda != nullptr && k >= 1) {
     for (int r = 0; r < spec.num_rows; ++r) {
       const auto& row = spec.rows[r];
-      auto c = constraint_value(spec, row, x);
+      auto c = constraint_value(spec, row, x,
+                                row.kind == RowKind::lane ? lane_point_of(row.owner) : nullptr);
       c.value += backoff;
-      accumulate_penalty(c, (*lambda)[r], (*mu)[r], q.value[row.owner],
-                         grad ? &q.l[row.owner] : nullptr, hess ? &q.Q[row.owner] : nullptr);
+      if (accumulate_penalty(c, (*lambda)[r], (*mu)[r], q.value[row.owner],
+                             grad ? &q.l[row.owner] : nullptr, hess ? &q.Q[row.owner] : nullptr) &&
+          (*mu)[r] != Scalar(0))
+        coupling |= couples<P>(c);
     }
   }
+  if (hess) q.coupling = coupling;
   if (u != nullptr) {
     // 1/2 u_i' R_ii u_i with R diagonal: gradient R u, Hessian R.
     q.r = spec.input_weight.cwiseProduct(*u);

@@ -14,6 +14,7 @@
 #include "intersection_scenes.hpp"
 #include "planner/constraints/constraint_rows.hpp"
 #include "planner/costs/cost_terms.hpp"
+#include "planner/lq/lq_decoupled_step.hpp"
 #include "planner/solver/step_models.hpp"
 
 namespace vigil::test {
@@ -266,6 +267,50 @@ TEST(StageCost, RegularisationEntersHessiansOnly) {
   }
   EXPECT_EQ(qd.r, qp.r);
   EXPECT_TRUE(matrices_near(qd.R, (qp.R.array() + damped.control_regularisation).matrix(), 1e-14));
+}
+
+// The coupling quadraticise records as it adds terms is what the LQ step
+// would read off the Q_i's off-diagonal blocks, in every regime: the ego
+// near both others or far from them, in either phase, with the rows' hinges
+// active or not, and with a two-player term's weight zero (the blind
+// left turner: its terms add nothing, so they couple nothing).
+TEST(StageCost, RecordedCouplingIsWhatTheHessiansCouple) {
+  std::mt19937 rng(26);
+  std::array<int, 1u << P::N> seen{};
+  for (const bool blind : {false, true}) {
+    Spec spec = make_spec();
+    if (blind)
+      for (int t = 0; t < spec.num_terms; ++t)
+        if (spec.terms[t].player == 1 && spec.terms[t].other >= 0) spec.terms[t].weight = 0;
+    for (const bool near : {false, true})
+      for (const int k : {kAdvStep, kCoopStep})
+        for (const bool rows_on : {false, true})
+          for (int s = 0; s < kSamples; ++s) {
+            const State x = scene(rng, spec, Spot::vertex, near);
+            const Control u = random_control(rng);
+            Row lambda, mu;
+            active_multipliers(rng, spec, x, lambda, mu);
+            if (!rows_on) lambda.fill(0);
+            QuadraticModel<P> q;
+            quadraticise_at(spec, k, x, &u, &lambda, &mu, Order::hessian, q);
+            ASSERT_NE(q.coupling, QuadraticModel<P>::kUnknown);
+            unsigned scanned = 0;
+            for (int i = 0; i < P::N; ++i) scanned = planner::coupled_players<P>(q.Q[i], scanned);
+            EXPECT_EQ(q.coupling, scanned) << "near " << near << ", step " << k << ", rows "
+                                           << rows_on << ", blind " << blind << ", sample " << s;
+            ++seen[scanned];
+          }
+  }
+  // The regimes reach no coupling, ego-pedestrian only, and all three.
+  EXPECT_GT(seen[0], 0);
+  EXPECT_GT(seen[0b101], 0);
+  EXPECT_GT(seen[0b111], 0);
+  // A model built without Hessians records nothing.
+  QuadraticModel<P> q;
+  const Spec spec = make_spec();
+  quadraticise_at(spec, kCoopStep, scene(rng, spec, Spot::vertex, true), nullptr, nullptr, nullptr,
+                  Order::gradient, q);
+  EXPECT_EQ(q.coupling, QuadraticModel<P>::kUnknown);
 }
 
 }  // namespace
