@@ -16,14 +16,16 @@ target_compile_options(vigil_freestanding INTERFACE -fno-exceptions -fno-rtti)
 # (planner/prebuilt/kernels.hpp): units that include that header link this.
 # Only the games this build's users solve: the loop, tests and firmware
 # everywhere; SIL, the scenario-file tests and the timing tests on the host;
-# the other horizons and merge in the tools and the benchmark. The Cortex-M7
-# image compiles its one game itself.
+# the other horizons and merge in the tools and the benchmark (no unit of
+# host-debug, which builds neither, calls the intersection's K = 100
+# kernels, whose unit there took 88 s to compile). The Cortex-M7 image
+# compiles its one game itself.
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set(games oncoming_150 oncoming_150_float)
   if(NOT CMAKE_CROSSCOMPILING)
-    list(APPEND games intersection_150 intersection_100)
+    list(APPEND games intersection_150)
     if(VIGIL_BUILD_TOOLS OR VIGIL_BUILD_BENCH)
-      list(APPEND games oncoming_100 merge_150 merge_100)
+      list(APPEND games intersection_100 oncoming_100 merge_150 merge_100)
     endif()
   endif()
   list(TRANSFORM games PREPEND prebuilt/)
