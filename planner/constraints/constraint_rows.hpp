@@ -37,7 +37,8 @@ Residual<typename Spec::Scalar> constraint_value(
     }
     case RowKind::lane: {  // c = d_l(p) - d_lane, d_lane = row.bound
       const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
-      const auto near = lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[row.owner], p);
+      const auto near =
+          lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[row.owner], p);
       c.value = near.distance_m - row.bound;
       if (near.distance_m > Scalar(0)) {
         c.add(oi + kPx, (p(0) - near.q(0)) / near.distance_m);

@@ -40,7 +40,8 @@ void term_residuals(const Spec& spec, const CostTerm<typename Spec::Scalar>& t,
   switch (t.kind) {
     case TermKind::lane_centre: {
       const Eigen::Matrix<Scalar, 2, 1> p(x(oi + kPx), x(oi + kPy));
-      const auto near = lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[t.player], p);
+      const auto near =
+          lane_point != nullptr ? *lane_point : nearest_point(spec.lanes[t.player], p);
       if (near.interior) {
         // Signed distance n.(p - q): affine across the segment, so exact.
         auto& r = out.next();

@@ -90,7 +90,8 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
   const auto lane_point_of = [&](int i) {
     if ((found & (1u << i)) == 0) {
       const int oi = P::state_offset[i];
-      lane_point[i] = nearest_point(spec.lanes[i], Eigen::Matrix<Scalar, 2, 1>(x(oi + kPx), x(oi + kPy)));
+      lane_point[i] =
+          nearest_point(spec.lanes[i], Eigen::Matrix<Scalar, 2, 1>(x(oi + kPx), x(oi + kPy)));
       found |= 1u << i;
     }
     return &lane_point[i];
