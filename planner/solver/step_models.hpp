@@ -105,7 +105,7 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
     for (int a = 0; a < res.count; ++a) {
       accumulate(res.r[a], term.weight, q.value[term.player], grad ? &q.l[term.player] : nullptr,
                  hess ? &q.Q[term.player] : nullptr);
-      if (term.weight != Scalar(0)) coupling |= couples<P>(res.r[a]);
+      if (hess && term.weight != Scalar(0)) coupling |= couples<P>(res.r[a]);
     }
   }
   if (lambda != nullptr && k >= 1) {
@@ -116,7 +116,7 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
       c.value += backoff;
       if (accumulate_penalty(c, (*lambda)[r], (*mu)[r], q.value[row.owner],
                              grad ? &q.l[row.owner] : nullptr, hess ? &q.Q[row.owner] : nullptr) &&
-          (*mu)[r] != Scalar(0))
+          hess && (*mu)[r] != Scalar(0))
         coupling |= couples<P>(c);
     }
   }
