@@ -2,6 +2,7 @@
 // The LQ feedback Nash step where no cost term couples two players, at this
 // step or any later one: every block is its own small problem.
 #include <Eigen/Core>
+#include <array>
 #include <tuple>
 
 #include "planner/core/static_for.hpp"
@@ -106,8 +107,24 @@ void decoupled_block_update(const QuadraticModel<P>& quad, ValueFunctions<P>& V,
   }
 }
 
+// True when players a and b enter this step with the same value on block j
+// and the same stage cost there, so that carrying it gives both the same bits.
+template <typename P, int a, int b, int j>
+bool same_block_value(const QuadraticModel<P>& quad, const ValueFunctions<P>& V) {
+  constexpr int oj = P::state_offset[j], nj = P::state_dim[j];
+  return quad.Q[a].template block<nj, nj>(oj, oj) == quad.Q[b].template block<nj, nj>(oj, oj) &&
+         quad.l[a].template segment<nj>(oj) == quad.l[b].template segment<nj>(oj) &&
+         V.Z[a].template block<nj, nj>(oj, oj) == V.Z[b].template block<nj, nj>(oj, oj) &&
+         V.zeta[a].template segment<nj>(oj) == V.zeta[b].template segment<nj>(oj);
+}
+
 // Every player's value function on player j's block, where j's strategy
 // acts on its own block only: j's closed loop there, once, then each value.
+// Where no term couples j to the others, every other player sees j's block
+// through the state regularisation alone, so their values there are the
+// same numbers (from the horizon's end back to the last coupling term):
+// such a value is carried once and copied: N - 2 of each block's N - 1
+// outsider carries saved, bits unchanged.
 template <typename P, int j>
 void decoupled_block_values(const LinearModel<P>& lin, const QuadraticModel<P>& quad,
                             ValueFunctions<P>& V, const Gain<P>& gain,
@@ -119,7 +136,28 @@ void decoupled_block_values(const LinearModel<P>& lin, const QuadraticModel<P>& 
   const Eigen::Matrix<Scalar, nj, nj> F =
       std::get<j>(lin.A) - bj.lazyProduct(gain.template block<mj, nj>(cj, oj));
   const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
-  static_for<P::N>([&](auto I) { decoupled_block_update<P, I, j>(quad, V, gain, alpha, F, beta); });
+  // twin[i]: the earlier outsider whose value on block j i's equals, or i.
+  std::array<int, P::N> twin{};
+  static_for<P::N>([&](auto I) {
+    constexpr int i = I;
+    twin[i] = i;
+    if constexpr (i != j) {
+      static_for<i>([&](auto A) {
+        constexpr int a = A;
+        if constexpr (a != j)
+          if (twin[i] == i && twin[a] == a && same_block_value<P, a, i, j>(quad, V)) twin[i] = a;
+      });
+    }
+  });
+  static_for<P::N>([&](auto I) {
+    constexpr int i = I;
+    if (twin[i] == i) {
+      decoupled_block_update<P, i, j>(quad, V, gain, alpha, F, beta);
+    } else {
+      V.Z[i].template block<nj, nj>(oj, oj) = V.Z[twin[i]].template block<nj, nj>(oj, oj);
+      V.zeta[i].template segment<nj>(oj) = V.zeta[twin[i]].template segment<nj>(oj);
+    }
+  });
 }
 
 // Player i's strategy when nothing couples it to another player: its own

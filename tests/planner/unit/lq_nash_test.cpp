@@ -338,6 +338,65 @@ TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
   }
 }
 
+// In a decoupled game where the players other than j cost j's states
+// alike (as the state regularisation alone does), their values on j's
+// block are the same numbers, and the step carries them once and copies
+// them. The copies must be what the coupled recursion gives, and sharing
+// must stop where one outsider's cost there differs (here from step 2 on,
+// player 2 on player 0's block).
+TEST(LqFeedbackNash, OutsidersWithTheSameCostOnABlockGetTheCoupledStepsValue) {
+  std::mt19937 rng(45);
+  DenseGame g = random_game(rng);
+  for (int k = 0; k <= K; ++k)
+    for (int i = 0; i < N; ++i) {
+      Mat blocks = Mat::Zero();
+      static_for<N>([&](auto J) {
+        constexpr int j = J, o = P::state_offset[j], nj = P::state_dim[j];
+        const int first_outsider = j == 0 ? 1 : 0;  // the others copy its cost on block j
+        const int source = i == j ? i : first_outsider;
+        blocks.block<nj, nj>(o, o) = g.Q[k][source].block<nj, nj>(o, o);
+        g.l[k][i].segment<nj>(o) = g.l[k][source].segment<nj>(o);
+      });
+      g.Q[k][i] = blocks;
+    }
+  constexpr int o0 = P::state_offset[0];
+  for (int k = 0; k <= 2; ++k) g.Q[k][2](o0 + 1, o0 + 1) += 0.5;
+
+  auto run = [&](bool coupled_only) {
+    Strategies s;
+    ValueFunctions<P> V;
+    for (int i = 0; i < N; ++i) {
+      V.Z[i] = g.Q[K][i];
+      V.zeta[i] = g.l[K][i];
+    }
+    for (int k = K - 1; k >= 0; --k) {
+      const auto lin = linear_model(g, k);
+      const auto quad = quadratic_model(g, k);
+      const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
+                                  : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
+      s.joint[k] = r.joint;
+    }
+    s.V0 = V;
+    return s;
+  };
+  const Strategies a = run(false), b = run(true);
+  for (int k = 0; k < K; ++k) {
+    EXPECT_EQ(a.joint[k], 0u) << "step " << k;
+    EXPECT_LT(rel_err(a.gain[k], b.gain[k]), 1e-12) << "step " << k;
+    EXPECT_LT(rel_err(a.alpha[k], b.alpha[k]), 1e-12) << "step " << k;
+  }
+  for (int i = 0; i < N; ++i) {
+    EXPECT_LT(rel_err(a.V0.Z[i], b.V0.Z[i]), 1e-12) << "player " << i;
+    EXPECT_LT(rel_err(a.V0.zeta[i], b.V0.zeta[i]), 1e-12) << "player " << i;
+  }
+  const auto on_block = [&](int i, int j) {
+    return a.V0.Z[i].block(P::state_offset[j], P::state_offset[j], P::state_dim[j],
+                           P::state_dim[j]);
+  };
+  EXPECT_TRUE(on_block(0, 1) == on_block(2, 1)) << "outsiders alike on player 1's block";
+  EXPECT_FALSE(on_block(1, 0) == on_block(2, 0)) << "player 2 costs player 0's block otherwise";
+}
+
 // Where the Q_i couple only a group of players, the group is solved as a
 // game of its own and the others player by player; it must agree with the
 // coupled recursion on the joint state, at every step, for each group.
