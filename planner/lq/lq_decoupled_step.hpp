@@ -109,8 +109,8 @@ void decoupled_block_update(const QuadraticModel<P>& quad, ValueFunctions<P>& V,
 
 // True when players a and b enter this step with the same value on block j
 // and the same stage cost there, so that carrying it gives both the same bits.
-template <typename P, int a, int b, int j>
-bool same_block_value(const QuadraticModel<P>& quad, const ValueFunctions<P>& V) {
+template <typename P, int j>
+bool same_block_value(const QuadraticModel<P>& quad, const ValueFunctions<P>& V, int a, int b) {
   constexpr int oj = P::state_offset[j], nj = P::state_dim[j];
   return quad.Q[a].template block<nj, nj>(oj, oj) == quad.Q[b].template block<nj, nj>(oj, oj) &&
          quad.l[a].template segment<nj>(oj) == quad.l[b].template segment<nj>(oj) &&
@@ -136,19 +136,13 @@ void decoupled_block_values(const LinearModel<P>& lin, const QuadraticModel<P>& 
   const Eigen::Matrix<Scalar, nj, nj> F =
       std::get<j>(lin.A) - bj.lazyProduct(gain.template block<mj, nj>(cj, oj));
   const Eigen::Matrix<Scalar, nj, 1> beta = -bj.lazyProduct(alpha.template segment<mj>(cj));
-  // twin[i]: the earlier outsider whose value on block j i's equals, or i.
+  // twin[i]: block j's first outsider, when i's value there equals its
+  // value; else i. Only the first is compared with: in the tail, where
+  // this pays, all the outsiders are alike.
   std::array<int, P::N> twin{};
-  static_for<P::N>([&](auto I) {
-    constexpr int i = I;
-    twin[i] = i;
-    if constexpr (i != j) {
-      static_for<i>([&](auto A) {
-        constexpr int a = A;
-        if constexpr (a != j)
-          if (twin[i] == i && twin[a] == a && same_block_value<P, a, i, j>(quad, V)) twin[i] = a;
-      });
-    }
-  });
+  const int first = j == 0 ? 1 : 0;
+  for (int i = 0; i < P::N; ++i)
+    twin[i] = i != j && i > first && same_block_value<P, j>(quad, V, first, i) ? first : i;
   static_for<P::N>([&](auto I) {
     constexpr int i = I;
     if (twin[i] == i) {
