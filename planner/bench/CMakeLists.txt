@@ -17,3 +17,8 @@ target_link_libraries(vigil-continuation PRIVATE vigil_planner vigil::prebuilt v
 # braking, steering aside) instead of the cold start; a table.
 add_executable(vigil-starts starts.cpp)
 target_link_libraries(vigil-starts PRIVATE vigil_planner vigil::prebuilt vigil_warnings)
+
+# vigil-anytime: the bench's warm re-solve stopped after a budget of
+# iterations, against the same re-solve run to its end; a table.
+add_executable(vigil-anytime anytime.cpp)
+target_link_libraries(vigil-anytime PRIVATE vigil_planner vigil::prebuilt vigil_warnings)
