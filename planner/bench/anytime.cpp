@@ -5,6 +5,7 @@
 // ego's first steps, so the table compares those. Prints numbers; asserts
 // nothing; deterministic apart from the times.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -84,7 +85,10 @@ void run(Spec (*make)(int), const Settings& s) {
       "| iteration budget | status | iterations | max violation | ms | ego position (m) | ego "
       "steering angle (rad) | ego speed (m/s) | first steer rate (rad/s) | first jerk (m/s^3) |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n");
-  print_row("none (the shifted plan)", "-", 0, 0.0, 0.0,
+  using Rows = std::array<double, Spec::kMaxRows>;
+  const double shifted_violation =
+      double(max_violation(spec, shifted.solution, 1, static_cast<Rows*>(nullptr)).max);
+  print_row("none (the shifted plan)", "-", 0, shifted_violation, 0.0,
             ego_gap<typename Spec::P>(shifted.solution, full.solution));
   for (int b = 0; b < s.num_budgets; ++b) {
     cut = shifted;
