@@ -165,8 +165,17 @@ class IlqSolver {
     ws.stages_match_solution = true;
   }
 
+  // How far a plan is outside its bounds (NaN: unboundedly). Room inside
+  // them is no merit: of two plans that meet every row the later one is
+  // further on.
+  static Scalar excess(Scalar violation) {
+    if (std::isnan(violation)) return std::numeric_limits<Scalar>::infinity();
+    return violation > Scalar(0) ? violation : Scalar(0);
+  }
+
   static void keep_if_best(WS& ws, Scalar violation) {
-    if (violation < ws.best_violation && strategy_is_finite(ws.solution, ws.gain)) {
+    if (excess(violation) <= excess(ws.best_violation) &&
+        strategy_is_finite(ws.solution, ws.gain)) {
       ws.best_violation = violation;
       ws.best = ws.solution;
       ws.best_gain = ws.gain;
@@ -314,6 +323,11 @@ class IlqSolver {
     SolveStatus status = SolveStatus::max_iterations;
     std::array<Scalar, Spec::kMaxRows> row_now{};
     Scalar violation = max_violation(spec, ws.solution, 1, &row_now).max;
+    // The start is an iterate too: a warm re-solve cut short in its first
+    // inner solve must not hand out a plan worse than the one it was given
+    // (vigil-anytime, intersection at T_adv 1 s, five iterations: rows
+    // broken by 8.8e-2 where the shifted plan met them).
+    keep_if_best(ws, violation);
     // Inexact augmented Lagrangian: while constraints are still far from met,
     // the inner loop stops at a looser trajectory tolerance; only the last
     // solve before success is held to tol_x.
@@ -412,9 +426,10 @@ class IlqSolver {
     // a non-finite strategy is never handed out.
     const bool finite = strategy_is_finite(ws.solution, ws.gain);
     if (have_best &&
-        (!finite || (status != SolveStatus::converged &&
-                     ws.best_violation <
-                         max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max))) {
+        (!finite ||
+         (status != SolveStatus::converged &&
+          excess(ws.best_violation) <
+              excess(max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max)))) {
       ws.solution = ws.best;
       ws.gain = ws.best_gain;
     } else if (!finite) {

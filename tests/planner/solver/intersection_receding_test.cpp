@@ -1,12 +1,13 @@
 // The receding horizon of the intersection game (math.md §7), which
 // RecedingHorizon covers for oncoming: 200 warm re-solves at T_adv = 0, and
-// at 0.5 s with an absolute window.
+// at 0.5 s with an absolute window; and a re-solve cut short by its budget.
 #include <gtest/gtest.h>
 
 #include <iostream>
 
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
+#include "planner/solver/warm_start.hpp"
 #include "receding.hpp"
 
 namespace vigil::planner {
@@ -47,6 +48,38 @@ TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
   static auto spec = scenario::intersection<double, 150>(5);
   spec.anchor = WindowAnchor::absolute;
   expect_every_resolve_converges_fast(spec);
+}
+
+// A re-solve stopped early (by its budget here, by a deadline in the loop)
+// returns the best plan it has seen, and the plan it started from is one
+// of them. T_adv = 1 s, relative window, five iterations: the iterate has
+// left the rows (8.8e-2 at e447df2, before the start counted) while the
+// shifted plan met them. Forty iterations: every row is met again, and the
+// plan is the latest of those that meet them (1.0 cm from the full
+// re-solve's in the ego's first second), not the one with the most room
+// (4.6 cm).
+TEST(IntersectionRecedingHorizon, ReSolveCutShortIsNoWorseThanItsStart) {
+  using Solver = IlqSolver<scenario::IntersectionSpec<double, 150>>;
+  static Solver::WS ws, shifted;
+  auto spec = scenario::intersection<double, 150>(10);
+  const SolverOptions<double> opt;
+  ASSERT_EQ(Solver::solve(spec, ws, opt).status, SolveStatus::converged);
+  spec.x0 = ws.solution.x[1];
+  shift_solution(spec, ws, 1);
+  shifted = ws;
+  using Rows = std::array<double, decltype(spec)::kMaxRows>;
+  const double start = max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max;
+  ASSERT_LE(start, opt.tol_constraint);
+  for (int budget : {5, 40}) {
+    ws = shifted;
+    SolverOptions<double> cut = opt;
+    cut.max_iterations = budget;
+    const auto& st = Solver::resolve(spec, ws, cut);
+    EXPECT_EQ(st.status, SolveStatus::max_iterations) << budget << " iterations";
+    EXPECT_LE(st.max_violation, opt.tol_constraint) << budget << " iterations";
+  }
+  // The last plan: not the shifted one, which has the most room (-2.9e-3).
+  EXPECT_GT(ws.stats.max_violation, start);
 }
 
 }  // namespace
