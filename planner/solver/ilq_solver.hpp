@@ -165,16 +165,16 @@ class IlqSolver {
     ws.stages_match_solution = true;
   }
 
-  // How far a plan is outside its bounds (NaN: unboundedly). Room inside
-  // them is no merit: of two plans that meet every row the later one is
-  // further on.
-  static Scalar excess(Scalar violation) {
+  // How far a plan is outside its bounds beyond the tolerance (NaN:
+  // unboundedly). Room inside them is no merit: of two plans that meet
+  // every row the later one is further on.
+  static Scalar excess(const Options& opt, Scalar violation) {
     if (std::isnan(violation)) return std::numeric_limits<Scalar>::infinity();
-    return violation > Scalar(0) ? violation : Scalar(0);
+    return violation > opt.tol_constraint ? violation - opt.tol_constraint : Scalar(0);
   }
 
-  static void keep_if_best(WS& ws, Scalar violation) {
-    if (excess(violation) <= excess(ws.best_violation) &&
+  static void keep_if_best(WS& ws, const Options& opt, Scalar violation) {
+    if (excess(opt, violation) <= excess(opt, ws.best_violation) &&
         strategy_is_finite(ws.solution, ws.gain)) {
       ws.best_violation = violation;
       ws.best = ws.solution;
@@ -327,7 +327,7 @@ class IlqSolver {
     // inner solve must not hand out a plan worse than the one it was given
     // (vigil-anytime, intersection at T_adv 1 s, five iterations: rows
     // broken by 8.8e-2 where the shifted plan met them).
-    keep_if_best(ws, violation);
+    keep_if_best(ws, opt, violation);
     // Inexact augmented Lagrangian: while constraints are still far from met,
     // the inner loop stops at a looser trajectory tolerance; only the last
     // solve before success is held to tol_x.
@@ -348,7 +348,7 @@ class IlqSolver {
           inner_solve(spec, ws, opt, deadline, service, merit0, violation, tol_inner, polishing);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
       violation = v.max;  // multiplier updates leave the trajectory as it is
-      keep_if_best(ws, v.max);
+      keep_if_best(ws, opt, v.max);
       if (inner == Inner::deadline) {
         status = SolveStatus::deadline;
         break;
@@ -428,8 +428,8 @@ class IlqSolver {
     if (have_best &&
         (!finite ||
          (status != SolveStatus::converged &&
-          excess(ws.best_violation) <
-              excess(max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max)))) {
+          excess(opt, ws.best_violation) <
+              excess(opt, max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max)))) {
       ws.solution = ws.best;
       ws.gain = ws.best_gain;
     } else if (!finite) {
