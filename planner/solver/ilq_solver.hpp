@@ -359,8 +359,9 @@ class IlqSolver {
       }
       // A row still violated with its penalty at the cap: the augmented
       // Lagrangian has done all it can, so running out of iterations there
-      // is "infeasible" (nothing meeting the constraints was found), not
-      // "max_iterations" (which promises a plan that meets them).
+      // is "infeasible" (nothing meeting the constraints was found). Before
+      // the cap it is "max_iterations": the budget, not the game, ended it,
+      // and max_violation tells whether the plan meets them.
       bool capped = false;
       for (int r = 0; r < spec.num_rows; ++r)
         if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;

@@ -9,6 +9,7 @@
 // and the ego settle (the firmware's benign prediction).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -143,6 +144,25 @@ TEST(ColdStart, ConvergesFromStatesAlongItsOwnPlan) {
     std::printf("%s: %d of 10 converged\n",
                 start == ColdStart::settle ? "settle" : "others_keep_lanes", converged);
   }
+}
+
+TEST(ColdStart, CutShortItSaysMaxIterationsAndHowFarItsPlanIsOutside) {
+  // A budget spent before the penalties reach their cap proves nothing
+  // about feasibility, so the status is max_iterations, not infeasible; it
+  // does not promise a plan that meets its rows either: the caller reads
+  // max_violation, which is the returned plan's own (intersection,
+  // T_adv = 0.5 s: 78 after 3 iterations of a cold solve).
+  static IlqSolver<Intersection>::WS ws;
+  const Intersection spec = scenario::intersection<double, 150>(5);
+  SolverOptions<double> opt;
+  opt.max_iterations = 3;
+  const auto& st = IlqSolver<Intersection>::solve(spec, ws, opt);
+  using Rows = std::array<double, Intersection::kMaxRows>;
+  EXPECT_EQ(st.status, SolveStatus::max_iterations);
+  EXPECT_EQ(st.iterations, 3);
+  EXPECT_GT(st.max_violation, opt.tol_constraint);
+  EXPECT_EQ(st.max_violation, max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max);
+  EXPECT_TRUE(test::solution_is_finite(ws));
 }
 
 }  // namespace
