@@ -9,7 +9,6 @@
 // and the ego settle (the firmware's benign prediction).
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -157,11 +156,10 @@ TEST(ColdStart, CutShortItSaysMaxIterationsAndHowFarItsPlanIsOutside) {
   SolverOptions<double> opt;
   opt.max_iterations = 3;
   const auto& st = IlqSolver<Intersection>::solve(spec, ws, opt);
-  using Rows = std::array<double, Intersection::kMaxRows>;
   EXPECT_EQ(st.status, SolveStatus::max_iterations);
   EXPECT_EQ(st.iterations, 3);
   EXPECT_GT(st.max_violation, opt.tol_constraint);
-  EXPECT_EQ(st.max_violation, max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max);
+  EXPECT_EQ(st.max_violation, test::plan_violation(spec, ws.solution));
   EXPECT_TRUE(test::solution_is_finite(ws));
 }
 

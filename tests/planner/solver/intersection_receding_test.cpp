@@ -67,8 +67,7 @@ TEST(IntersectionRecedingHorizon, ReSolveCutShortIsNoWorseThanItsStart) {
   spec.x0 = ws.solution.x[1];
   shift_solution(spec, ws, 1);
   shifted = ws;
-  using Rows = std::array<double, decltype(spec)::kMaxRows>;
-  const double start = max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max;
+  const double start = test::plan_violation(spec, ws.solution);
   ASSERT_LE(start, opt.tol_constraint);
   for (int budget : {5, 40}) {
     ws = shifted;

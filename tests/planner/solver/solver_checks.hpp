@@ -1,10 +1,12 @@
 #pragma once
 // Small helpers shared by the solver tests: readable gtest output for the
 // status enums, and "is everything the caller reads finite".
+#include <array>
 #include <cmath>
 #include <ostream>
 
 #include "planner/core/status.hpp"
+#include "planner/solver/constraint_state.hpp"
 
 namespace vigil::planner {
 
@@ -23,6 +25,13 @@ bool solution_is_finite(const WS& ws) {
   for (int k = 0; k < K; ++k)
     if (!ws.solution.u[k].allFinite() || !ws.gain[k].allFinite()) return false;
   return true;
+}
+
+// The worst row of a plan, as the solver's stats count it (from step 1).
+template <typename Spec, typename Traj>
+double plan_violation(const Spec& spec, const Traj& plan) {
+  using Rows = std::array<typename Spec::Scalar, Spec::kMaxRows>;
+  return double(max_violation(spec, plan, 1, static_cast<Rows*>(nullptr)).max);
 }
 
 // No NaN in any number of the stats (costs may overflow to +inf only in
