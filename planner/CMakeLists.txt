@@ -28,11 +28,14 @@ if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
       list(APPEND games intersection_100 oncoming_100 merge_150 merge_100)
     endif()
   endif()
+  # Which games the library holds, for kernels.hpp's extern declarations.
+  list(TRANSFORM games PREPEND VIGIL_PREBUILT_ OUTPUT_VARIABLE held)
   list(TRANSFORM games PREPEND prebuilt/)
   list(TRANSFORM games APPEND .cpp)
   add_library(vigil_prebuilt STATIC ${games})
   add_library(vigil::prebuilt ALIAS vigil_prebuilt)
   target_link_libraries(vigil_prebuilt PUBLIC vigil_planner PRIVATE vigil_freestanding vigil_warnings)
+  target_compile_definitions(vigil_prebuilt PUBLIC ${held})
 endif()
 
 # Not on bare metal: no file system for the table, and a program there

@@ -34,6 +34,8 @@
       quadraticise<__VA_ARGS__, prebuilt::Rows<__VA_ARGS__>>;                                  \
   EXTERN template decltype(lq_feedback_nash_step<typename __VA_ARGS__::P>)                     \
       lq_feedback_nash_step<typename __VA_ARGS__::P>;                                          \
+  EXTERN template prebuilt::CoupledStep<typename __VA_ARGS__::P>                               \
+      lq_coupled_step<typename __VA_ARGS__::P>;                                                \
   EXTERN template decltype(feedback_gradient_step<typename __VA_ARGS__::P>)                    \
       feedback_gradient_step<typename __VA_ARGS__::P>;                                         \
   EXTERN template decltype(max_violation<__VA_ARGS__, prebuilt::Rows<__VA_ARGS__>>)            \
@@ -53,15 +55,38 @@ namespace prebuilt {
 // Per-row arrays as the solver passes them (multipliers, penalties, maxima).
 template <typename Spec>
 using Rows = std::array<typename Spec::Scalar, Spec::kMaxRows>;
+// lq_coupled_step without the closed loop it can hand back (it has two
+// overloads, so decltype cannot name one). The LQ unit test calls it.
+template <typename P>
+using CoupledStep = LqStepResult<P>(const LinearModel<P>&, const QuadraticModel<P>&,
+                                    ValueFunctions<P>&, Gain<P>&,
+                                    Eigen::Matrix<typename P::Scalar, P::m, 1>&);
 }  // namespace prebuilt
 
-// One line per game in the library (and one source file: planner/prebuilt/).
+// One line per game, for the games this build's library holds: CMake
+// defines VIGIL_PREBUILT_<game> for each (planner/CMakeLists.txt). A unit
+// that solves another game, or that does not link the library, compiles
+// the templates itself.
+#ifdef VIGIL_PREBUILT_oncoming_150
 VIGIL_PREBUILT_KERNELS(extern, scenario::OncomingSpec<double, 150>);
+#endif
+#ifdef VIGIL_PREBUILT_oncoming_150_float
 VIGIL_PREBUILT_KERNELS(extern, scenario::OncomingSpec<float, 150>);
+#endif
+#ifdef VIGIL_PREBUILT_oncoming_100
 VIGIL_PREBUILT_KERNELS(extern, scenario::OncomingSpec<double, 100>);
+#endif
+#ifdef VIGIL_PREBUILT_intersection_150
 VIGIL_PREBUILT_KERNELS(extern, scenario::IntersectionSpec<double, 150>);
+#endif
+#ifdef VIGIL_PREBUILT_intersection_100
 VIGIL_PREBUILT_KERNELS(extern, scenario::IntersectionSpec<double, 100>);
+#endif
+#ifdef VIGIL_PREBUILT_merge_150
 VIGIL_PREBUILT_KERNELS(extern, scenario::MergeSpec<double, 150>);
+#endif
+#ifdef VIGIL_PREBUILT_merge_100
 VIGIL_PREBUILT_KERNELS(extern, scenario::MergeSpec<double, 100>);
+#endif
 
 }  // namespace vigil::planner

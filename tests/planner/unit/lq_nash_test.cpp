@@ -11,18 +11,20 @@
 #include <array>
 #include <random>
 
-#include "planner/dynamics/bicycle6.hpp"
-#include "planner/dynamics/players.hpp"
-#include "planner/dynamics/unicycle4.hpp"
 #include "planner/lq/lq_feedback_nash.hpp"
 #include "planner/lq/lq_game.hpp"
+#include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/intersection.hpp"
 
 namespace vigil::planner {
 namespace {
 
-// Three players of unequal state sizes, so block offsets are exercised.
-using P = Players<double, 5, Bicycle6<double>, Unicycle4<double>, Bicycle6<double>>;
-constexpr int K = P::K, N = P::N, n = P::n, m = P::m, mi = 2;  // every model has 2 controls
+// The intersection's three players: unequal state sizes (6, 6, 4), so block
+// offsets are exercised, and the steps under test are the ones its solver
+// runs, from planner/prebuilt where the build has them. The random games
+// are K = 5 steps long; the LQ step does not depend on the solver's horizon.
+using P = scenario::IntersectionPlayers<double, 150>;
+constexpr int K = 5, N = P::N, n = P::n, m = P::m, mi = 2;  // every model has 2 controls
 using Mat = Eigen::Matrix<double, n, n>;
 using Vec = Eigen::Matrix<double, n, 1>;
 using Bi = Eigen::Matrix<double, n, mi>;  // B_i: player i's columns of the joint B
@@ -108,7 +110,10 @@ struct Strategies {
   std::array<unsigned, K> joint{};  // the players each step solved as one game
 };
 
-Strategies planner_solution(const DenseGame& g) {
+// The planner's backward pass: the step the solver runs, or with
+// coupled_only the joint recursion at every step, against which the cheaper
+// forms are checked.
+Strategies planner_solution(const DenseGame& g, bool coupled_only = false) {
   Strategies s;
   ValueFunctions<P> V;
   for (int i = 0; i < N; ++i) {
@@ -116,13 +121,19 @@ Strategies planner_solution(const DenseGame& g) {
     V.zeta[i] = g.l[K][i];
   }
   for (int k = K - 1; k >= 0; --k) {
-    const auto r =
-        lq_feedback_nash_step(linear_model(g, k), quadratic_model(g, k), V, s.gain[k], s.alpha[k]);
+    const auto lin = linear_model(g, k);
+    const auto quad = quadratic_model(g, k);
+    const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
+                                : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
     s.regularised |= r.regularised;
     s.joint[k] = r.joint;
   }
   s.V0 = V;
   return s;
+}
+
+int decoupled_steps(const Strategies& s) {
+  return int(std::count(s.joint.begin(), s.joint.end(), 0u));
 }
 
 struct BestResponse {
@@ -287,29 +298,9 @@ TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
       });
       g.Q[k][i] = blocks;
     }
-  auto run = [&](bool coupled_only, int& decoupled_steps) {
-    Strategies s;
-    ValueFunctions<P> V;
-    for (int i = 0; i < N; ++i) {
-      V.Z[i] = g.Q[K][i];
-      V.zeta[i] = g.l[K][i];
-    }
-    decoupled_steps = 0;
-    for (int k = K - 1; k >= 0; --k) {
-      const auto lin = linear_model(g, k);
-      const auto quad = quadratic_model(g, k);
-      const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
-                                  : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
-      s.joint[k] = r.joint;
-      decoupled_steps += r.joint == 0;
-    }
-    s.V0 = V;
-    return s;
-  };
-  int decoupled = 0, none = 0;
-  const Strategies a = run(false, decoupled), b = run(true, none);
-  EXPECT_EQ(decoupled, K);
-  EXPECT_EQ(none, 0);
+  const Strategies a = planner_solution(g), b = planner_solution(g, true);
+  EXPECT_EQ(decoupled_steps(a), K);
+  EXPECT_EQ(decoupled_steps(b), 0);
   for (int k = 0; k < K; ++k) {
     EXPECT_LT(rel_err(a.gain[k], b.gain[k]), 1e-12) << "step " << k;
     EXPECT_LT(rel_err(a.alpha[k], b.alpha[k]), 1e-12) << "step " << k;
@@ -323,15 +314,15 @@ TEST(LqFeedbackNash, DecoupledStepMatchesTheCoupledOne) {
   // Entries at K coupling players 0 and 1, then 1 and 2: every step solves
   // those players as one game, then all three on the coupled step itself.
   g.Q[K][0](0, P::state_offset[1]) = g.Q[K][0](P::state_offset[1], 0) = 0.01;
-  const Strategies c = run(false, decoupled), d = run(true, none);
-  EXPECT_EQ(decoupled, 0);
+  const Strategies c = planner_solution(g), d = planner_solution(g, true);
+  EXPECT_EQ(decoupled_steps(c), 0);
   for (int k = 0; k < K; ++k) {
     EXPECT_EQ(c.joint[k], 0b011u) << "step " << k;
     EXPECT_LT(rel_err(c.gain[k], d.gain[k]), 1e-12) << "step " << k;
   }
   g.Q[K][2](P::state_offset[1], P::state_offset[2]) =
       g.Q[K][2](P::state_offset[2], P::state_offset[1]) = 0.01;
-  const Strategies e = run(false, decoupled), f = run(true, none);
+  const Strategies e = planner_solution(g), f = planner_solution(g, true);
   for (int k = 0; k < K; ++k) {
     EXPECT_EQ(e.joint[k], 0b111u) << "step " << k;
     EXPECT_EQ(e.gain[k], f.gain[k]) << "step " << k;
@@ -362,24 +353,7 @@ TEST(LqFeedbackNash, OutsidersWithTheSameCostOnABlockGetTheCoupledStepsValue) {
   constexpr int o0 = P::state_offset[0];
   for (int k = 0; k <= 2; ++k) g.Q[k][2](o0 + 1, o0 + 1) += 0.5;
 
-  auto run = [&](bool coupled_only) {
-    Strategies s;
-    ValueFunctions<P> V;
-    for (int i = 0; i < N; ++i) {
-      V.Z[i] = g.Q[K][i];
-      V.zeta[i] = g.l[K][i];
-    }
-    for (int k = K - 1; k >= 0; --k) {
-      const auto lin = linear_model(g, k);
-      const auto quad = quadratic_model(g, k);
-      const auto r = coupled_only ? lq_coupled_step(lin, quad, V, s.gain[k], s.alpha[k])
-                                  : lq_feedback_nash_step(lin, quad, V, s.gain[k], s.alpha[k]);
-      s.joint[k] = r.joint;
-    }
-    s.V0 = V;
-    return s;
-  };
-  const Strategies a = run(false), b = run(true);
+  const Strategies a = planner_solution(g), b = planner_solution(g, true);
   for (int k = 0; k < K; ++k) {
     EXPECT_EQ(a.joint[k], 0u) << "step " << k;
     EXPECT_LT(rel_err(a.gain[k], b.gain[k]), 1e-12) << "step " << k;
