@@ -125,12 +125,10 @@ bool parse_budgets(const char* text, Settings& s) {
 bool parse(int argc, char** argv, Settings& s) {
   for (int a = 1; a < argc; ++a) {
     const bool has_value = a + 1 < argc;
-    if (std::strcmp(argv[a], "--scenario") == 0 && has_value) {
-      s.game = argv[++a];
-      if (!known_game(s.game)) return false;
-    } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value) {
-      if (!parse_nonnegative(argv[++a], s.t_adv_s) || s.t_adv_s > 15.0) return false;
-    } else if (std::strcmp(argv[a], "--budgets") == 0 && has_value) {
+    const Option shared = game_option(argc, argv, a, s.game, s.t_adv_s);
+    if (shared == Option::bad) return false;
+    if (shared == Option::taken) continue;
+    if (std::strcmp(argv[a], "--budgets") == 0 && has_value) {
       if (!parse_budgets(argv[++a], s)) return false;
     } else {
       return false;

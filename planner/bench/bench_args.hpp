@@ -17,4 +17,24 @@ inline bool known_game(const char* name) {
   return std::strcmp(name, "oncoming") == 0 || std::strcmp(name, "intersection") == 0;
 }
 
+constexpr double kHorizonS = 15.0;  // K = 150 steps of 0.1 s: no window reaches past it
+
+enum class Option { other, taken, bad };
+
+// The options the walking tools share: --scenario NAME (a known game) and
+// --t-adv S (0 <= S <= the horizon). Reads argv[a] if it is one of them and
+// has a value, moving a onto the value.
+inline Option game_option(int argc, char** argv, int& a, const char*& game, double& t_adv_s) {
+  if (a + 1 >= argc) return Option::other;
+  if (std::strcmp(argv[a], "--scenario") == 0) {
+    game = argv[++a];
+    return known_game(game) ? Option::taken : Option::bad;
+  }
+  if (std::strcmp(argv[a], "--t-adv") == 0) {
+    const bool ok = parse_nonnegative(argv[++a], t_adv_s) && t_adv_s <= kHorizonS;
+    return ok ? Option::taken : Option::bad;
+  }
+  return Option::other;
+}
+
 }  // namespace vigil::planner

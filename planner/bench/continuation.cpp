@@ -96,17 +96,15 @@ void walk(Spec (*make)(int), const Settings& s) {
 bool parse(int argc, char** argv, Settings& s) {
   for (int a = 1; a < argc; ++a) {
     const bool has_value = a + 1 < argc;
-    if (std::strcmp(argv[a], "--scenario") == 0 && has_value) {
-      s.game = argv[++a];
-      if (!known_game(s.game)) return false;
-    } else if (std::strcmp(argv[a], "--walk") == 0 && has_value) {
+    const Option shared = game_option(argc, argv, a, s.game, s.t_adv_s);
+    if (shared == Option::bad) return false;
+    if (shared == Option::taken) continue;
+    if (std::strcmp(argv[a], "--walk") == 0 && has_value) {
       const char* what = argv[++a];
       if (std::strcmp(what, "adversarial-weight") == 0)
         s.weight_walk = true;
       else if (std::strcmp(what, "t-adv") != 0)
         return false;
-    } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value) {
-      if (!parse_nonnegative(argv[++a], s.t_adv_s) || s.t_adv_s > 15.0) return false;
     } else if (std::strcmp(argv[a], "--from") == 0 && has_value) {
       if (!parse_nonnegative(argv[++a], s.from)) return false;
       s.from_given = true;
@@ -128,7 +126,7 @@ bool parse(int argc, char** argv, Settings& s) {
     return s.step > 0.0 && s.from <= s.to;
   }
   // The horizon is 15 s; a step must move the window by at least one 0.1 s step.
-  return s.step >= 0.1 && s.from <= s.to && s.to <= 15.0;
+  return s.step >= 0.1 && s.from <= s.to && s.to <= kHorizonS;
 }
 
 }  // namespace

@@ -98,6 +98,8 @@ bench_tool_rejects(vigil-continuation zero-weight-step --walk adversarial-weight
 bench_tool_rejects(vigil-continuation t-adv-beyond-horizon --walk adversarial-weight --t-adv 16)
 bench_tool_rejects(vigil-starts unknown-scenario --scenario merge)
 bench_tool_rejects(vigil-starts negative-t-adv --t-adv -1)
+bench_tool_rejects(vigil-starts t-adv-beyond-horizon --t-adv 16)
+bench_tool_rejects(vigil-starts t-adv-without-value --t-adv)
 bench_tool_rejects(vigil-robustness negative-count --cold -1)
 bench_tool_rejects(vigil-robustness not-a-number --noise-m abc)
 bench_tool_rejects(vigil-anytime unknown-scenario --scenario merge)
