@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
+# Installed headers keep their paths: #include "planner/..." as in this tree.
+set(VIGIL_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/vigil)
+
 option(VIGIL_BUILD_TESTS "GoogleTest suites, run by ctest" ON)
 option(VIGIL_BUILD_TOOLS "Host tools (vigil-solve, ...)" ON)
 option(VIGIL_BUILD_BENCH "Google Benchmark target vigil-bench (never in ctest)" ON)
@@ -34,6 +38,7 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(hal)
 add_subdirectory(firmware)
+include(toolchain/package/install.cmake)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(sim_mujoco)  # skipped with a message when MuJoCo is absent
 endif()

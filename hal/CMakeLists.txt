@@ -2,7 +2,8 @@
 # target can carry.
 add_library(vigil_hal INTERFACE)
 add_library(vigil::hal ALIAS vigil_hal)
-target_include_directories(vigil_hal INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(vigil_hal INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${VIGIL_INSTALL_INCLUDEDIR}>)
 
 # Tests' backend: a clock stepped by hand, scripted sensors, recorders.
 add_library(vigil_hal_fake INTERFACE)

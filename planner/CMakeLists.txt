@@ -2,11 +2,14 @@
 add_library(vigil_planner INTERFACE)
 add_library(vigil::planner ALIAS vigil_planner)
 target_include_directories(vigil_planner INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${VIGIL_INSTALL_INCLUDEDIR}>)
 target_include_directories(vigil_planner SYSTEM INTERFACE ${VIGIL_EIGEN_DIR})
 # No heap inside Eigen: a dynamic allocation is an assertion failure (debug)
 # and, with EIGEN_RUNTIME_NO_MALLOC, a switch the no-heap test turns off.
 target_compile_definitions(vigil_planner INTERFACE EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
+# What the top-level CMakeLists.txt sets for this tree, for projects that
+# build the planner's templates from an installed Vigil.
+target_compile_options(vigil_planner INTERFACE -ffp-contract=off)
 
 # Code that embeds the planner as firmware does.
 add_library(vigil_freestanding INTERFACE)
@@ -34,7 +37,8 @@ if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   list(TRANSFORM games APPEND .cpp)
   add_library(vigil_prebuilt STATIC ${games})
   add_library(vigil::prebuilt ALIAS vigil_prebuilt)
-  target_link_libraries(vigil_prebuilt PUBLIC vigil_planner PRIVATE vigil_freestanding vigil_warnings)
+  target_link_libraries(vigil_prebuilt PUBLIC vigil_planner
+                                       PRIVATE vigil_freestanding $<BUILD_INTERFACE:vigil_warnings>)
   target_compile_definitions(vigil_prebuilt PUBLIC ${held})
 endif()
 

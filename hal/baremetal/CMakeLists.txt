@@ -3,7 +3,7 @@
 add_library(vigil_hal_baremetal STATIC
   semihosting.cpp
   systick_clock.cpp)
-target_link_libraries(vigil_hal_baremetal PUBLIC vigil_hal PRIVATE vigil_warnings)
+target_link_libraries(vigil_hal_baremetal PUBLIC vigil_hal PRIVATE $<BUILD_INTERFACE:vigil_warnings>)
 # Frames of the backend show up in each image's stack-<target>.txt.
 target_compile_options(vigil_hal_baremetal PRIVATE -fstack-usage)
 

@@ -1,0 +1,21 @@
+# The installed package seen from a project of its own (consumer/): this
+# build installed into a prefix under the build tree, then the consumer
+# configured against it with this build's compiler and toolchain file, built
+# and run (under this target's emulator when cross-compiling).
+# Not under the sanitizers: their runtime is in every object of that build,
+# and an outside project links none of it.
+if(VIGIL_SANITIZE)
+  return()
+endif()
+string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+add_test(NAME vigil-package-consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}
+    -DEMULATOR=${emulator}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(vigil-package-consumer PROPERTIES LABELS package TIMEOUT 600)
