@@ -5,6 +5,7 @@
 # QEMU runs, in target/.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(target)
+  add_subdirectory(package)
   return()
 endif()
 
