@@ -1,5 +1,6 @@
-// Solves the oncoming game with the installed headers and prebuilt kernels,
-// as firmware would build it (-fno-exceptions -fno-rtti, Eigen without heap).
+// Solves the oncoming game with the installed headers (and the prebuilt
+// kernels, where the package has them), built as firmware would build it:
+// -fno-exceptions -fno-rtti, Eigen without heap.
 #include <cstdio>
 
 #include "firmware/planner_loop.hpp"
