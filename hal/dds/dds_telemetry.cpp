@@ -82,13 +82,17 @@ bool drain(SpscRing<Frame, N>& ring, dds_entity_t writer, std::atomic<std::uint6
 
 }  // namespace
 
-// One pass over the rings; true when anything was written.
-bool DdsTelemetry::drain_once() {
+// One pass over the rings; true when anything was written. `reliable`
+// false leaves the status and event rings for a later pass.
+bool DdsTelemetry::drain_once(bool reliable) {
   const auto note = [this](int rc) { note_write(rc); };
-  bool wrote = drain<vigil_telemetry_PlannerStatus>(status_, writer_[int(Topic::status)],
-                                                    &status_written_, note);
-  wrote |=
-      drain<vigil_telemetry_Event>(events_, writer_[int(Topic::events)], &events_written_, note);
+  bool wrote = false;
+  if (reliable) {
+    wrote |= drain<vigil_telemetry_PlannerStatus>(status_, writer_[int(Topic::status)],
+                                                  &status_written_, note);
+    wrote |=
+        drain<vigil_telemetry_Event>(events_, writer_[int(Topic::events)], &events_written_, note);
+  }
   wrote |=
       drain<vigil_telemetry_PlannedTrajectory>(plans_, writer_[int(Topic::plans)], nullptr, note);
   wrote |= drain<vigil_telemetry_VehicleState>(states_, writer_[int(Topic::states)], nullptr, note);
@@ -96,13 +100,37 @@ bool DdsTelemetry::drain_once() {
 }
 
 void DdsTelemetry::writer_thread() {
+  // Cyclone 0.10 can lose one reliable sample written while a subscriber
+  // that is already listening is still being matched (seen as one missing
+  // status among the first few, about 1 run in 50 of a SIL run at 14x real
+  // time), even after the writer lists it as matched: the reader's side of
+  // the handshake (its first heartbeat) may not be done. So statuses and
+  // events wait until kMatchSettleMs after the first match, bounded by
+  // kFirstMatchWaitMs and by the rings filling to half: waiting never drops
+  // a frame, and with nobody listening the run only starts its writes later.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point started = Clock::now();
+  Clock::time_point matched_at{};
+  bool reliable_open = false;
   for (;;) {
     const bool stopping = stop_.load(std::memory_order_acquire);
-    const bool wrote = !hold_.load(std::memory_order_acquire) && drain_once();
     dds_publication_matched_status_t matched{};
-    if (dds_get_publication_matched_status(writer_[int(Topic::status)], &matched) >= 0 &&
-        int(matched.current_count) > max_subscribers_.load(std::memory_order_relaxed))
-      max_subscribers_.store(int(matched.current_count), std::memory_order_release);
+    const int subscribers =
+        dds_get_publication_matched_status(writer_[int(Topic::status)], &matched) >= 0
+            ? int(matched.current_count)
+            : 0;
+    if (subscribers > max_subscribers_.load(std::memory_order_relaxed))
+      max_subscribers_.store(subscribers, std::memory_order_release);
+    if (!reliable_open) {
+      const Clock::time_point now = Clock::now();
+      if (subscribers > 0 && matched_at == Clock::time_point{}) matched_at = now;
+      const bool settled = matched_at != Clock::time_point{} &&
+                           now - matched_at >= std::chrono::milliseconds(kMatchSettleMs);
+      reliable_open = settled || stopping || status_.size() >= kStatusRing / 2 ||
+                      events_.size() >= kEventRing / 2 ||
+                      now - started >= std::chrono::milliseconds(kFirstMatchWaitMs);
+    }
+    const bool wrote = !hold_.load(std::memory_order_acquire) && drain_once(reliable_open);
     if (wrote) continue;
     if (stopping) return;
     // Polling keeps the loop's side a plain store: no futex wake, no lock.

@@ -20,6 +20,9 @@ class DdsTelemetry final : public TelemetrySink {
   // Ring sizes in frames: a second of status and events at 100 Hz, a few
   // plans and states (best-effort topics: only the newest matters).
   static constexpr std::size_t kStatusRing = 128, kEventRing = 128, kPlanRing = 4, kStatesRing = 4;
+  // How long statuses and events wait for a first subscriber, and after
+  // its match for the handshake to settle (ms; see writer_thread()).
+  static constexpr int kFirstMatchWaitMs = 500, kMatchSettleMs = 50;
 
   DdsTelemetry() = default;
   DdsTelemetry(const DdsTelemetry&) = delete;
@@ -53,7 +56,7 @@ class DdsTelemetry final : public TelemetrySink {
  private:
   bool up() const { return up_.load(std::memory_order_acquire); }
   void writer_thread();
-  bool drain_once();
+  bool drain_once(bool reliable);
   void note_write(int rc);
 
   SpscRing<StatusFrame, kStatusRing> status_;

@@ -1,7 +1,8 @@
 // The DDS sink and a subscriber in one process, over the loopback
 // configuration: what is published arrives in order and complete, a late
-// subscriber gets the newest status, a domain DDS refuses leaves the link
-// down without stopping anything.
+// subscriber gets the newest status, the first statuses wait (bounded) for a
+// subscriber, a domain DDS refuses leaves the link down without stopping
+// anything.
 #include <gtest/gtest.h>
 
 #include "dds_rig.hpp"
@@ -77,6 +78,47 @@ TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
   ASSERT_EQ(got.status.size(), depth);
   for (std::uint32_t i = 0; i < depth; ++i) EXPECT_EQ(got.status[i].seq, kStatus - depth + i);
   EXPECT_EQ(got.status.back().solve_us, 1000 + kStatus - 1);
+}
+
+// A subscriber that is listening before the run starts must get the run's
+// first statuses live: they wait in the ring until it is matched.
+TEST(DdsLink, FirstStatusesWaitForTheFirstSubscriber) {
+  hal::dds::DdsTelemetry pub;
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(pub.start(test_domain(), error)) << error;
+  constexpr std::uint32_t kStatus = 5;
+  for (std::uint32_t s = 0; s < kStatus; ++s) ASSERT_TRUE(pub.publish(status(s)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const bool within_wait = std::chrono::steady_clock::now() - t0 <
+                           std::chrono::milliseconds(hal::dds::DdsTelemetry::kFirstMatchWaitMs);
+  const std::uint64_t written_before = pub.status_written();
+  if (within_wait) {
+    EXPECT_EQ(written_before, 0u) << "written before anyone subscribed";
+  }
+  hal::dds::TelemetrySubscriber sub;
+  ASSERT_TRUE(sub.start(test_domain(), error)) << error;
+  Received got;
+  ASSERT_TRUE(poll_until(sub, got, 10, [&] { return got.status.size() >= kStatus; }))
+      << "received " << got.status.size();
+  ASSERT_EQ(got.status.size(), kStatus);
+  for (std::uint32_t s = 0; s < kStatus; ++s) EXPECT_EQ(got.status[s].seq, s);
+}
+
+// With nobody listening the wait is bounded: the statuses are written anyway.
+TEST(DdsLink, WithNobodyListeningStatusesAreWrittenAfterTheWait) {
+  hal::dds::DdsTelemetry pub;
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(pub.start(test_domain(), error)) << error;
+  ASSERT_TRUE(pub.publish(status(0)));
+  const auto end = t0 + std::chrono::seconds(10);
+  while (pub.status_written() < 1 && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(pub.status_written(), 1u);
+  EXPECT_EQ(pub.max_subscribers(), 0);
+  EXPECT_GE(std::chrono::steady_clock::now() - t0,
+            std::chrono::milliseconds(hal::dds::DdsTelemetry::kFirstMatchWaitMs));
 }
 
 TEST(DdsLink, DomainDdsRefusesLeavesTheLinkDownAndPublishRefuses) {
