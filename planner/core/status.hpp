@@ -14,6 +14,20 @@ enum class SolveStatus : std::uint8_t {
   invalid_input,   // the problem was rejected before solving; see InputError
 };
 
+// What ended the iteration; the status says what the returned plan is.
+// max_iterations, for one, follows a spent budget, a stall, or an augmented
+// Lagrangian that gave up while an earlier iterate met every row.
+enum class StopReason : std::uint8_t {
+  none,              // not solved (invalid_input)
+  converged,         // the convergence test passed
+  iteration_budget,  // SolverOptions::max_iterations spent
+  stalled,           // no step within the trust region and the violation ceiling, twice
+  penalty_cap,       // a row still broken with its penalty at mu_max
+  outer_budget,      // SolverOptions::max_outer_iterations multiplier updates spent
+  deadline,          // the caller's deadline expired
+  diverged,          // a rollout or the LQ step became non-finite
+};
+
 // What was wrong with a rejected problem (status invalid_input), or a
 // note on an accepted one.
 enum class InputError : std::uint8_t {
@@ -39,6 +53,28 @@ constexpr const char* to_string(SolveStatus s) {
       return "diverged";
     case SolveStatus::invalid_input:
       return "invalid_input";
+  }
+  return "unknown";
+}
+
+constexpr const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::none:
+      return "none";
+    case StopReason::converged:
+      return "converged";
+    case StopReason::iteration_budget:
+      return "iteration_budget";
+    case StopReason::stalled:
+      return "stalled";
+    case StopReason::penalty_cap:
+      return "penalty_cap";
+    case StopReason::outer_budget:
+      return "outer_budget";
+    case StopReason::deadline:
+      return "deadline";
+    case StopReason::diverged:
+      return "diverged";
   }
   return "unknown";
 }

@@ -310,6 +310,7 @@ class IlqSolver {
     }
     if (!rolled) {
       st.status = SolveStatus::diverged;
+      st.stop = StopReason::diverged;
       ws.has_solution = false;
       return st;
     }
@@ -341,6 +342,7 @@ class IlqSolver {
       const Sweep start = sweep_solution(spec, ws, service);
       if (!start.finite) {
         status = SolveStatus::diverged;
+        st.stop = StopReason::diverged;
         break;
       }
       Scalar merit0 = start.merit;
@@ -351,10 +353,12 @@ class IlqSolver {
       keep_if_best(ws, opt, v.max);
       if (inner == Inner::deadline) {
         status = SolveStatus::deadline;
+        st.stop = StopReason::deadline;
         break;
       }
       if (inner == Inner::diverged) {
         status = SolveStatus::diverged;
+        st.stop = StopReason::diverged;
         break;
       }
       // A row still violated with its penalty at the cap: the augmented
@@ -367,11 +371,13 @@ class IlqSolver {
         if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;
       if (inner == Inner::budget && st.iterations >= opt.max_iterations) {
         status = capped ? SolveStatus::infeasible : SolveStatus::max_iterations;
+        st.stop = StopReason::iteration_budget;
         break;
       }
       if (inner == Inner::stalled) {
         // Twice in a row at the same point: the multipliers are not moving it.
         if (stalled_before) {
+          st.stop = StopReason::stalled;
           status =
               v.max > opt.tol_constraint ? SolveStatus::infeasible : SolveStatus::max_iterations;
           break;
@@ -387,6 +393,7 @@ class IlqSolver {
       if (v.max <= opt.tol_constraint && (inner == Inner::converged || inner == Inner::budget)) {
         if (inner == Inner::converged && tol_inner <= opt.tol_x) {
           status = SolveStatus::converged;
+          st.stop = StopReason::converged;
           break;
         }
         tol_inner = opt.tol_x;
@@ -399,6 +406,8 @@ class IlqSolver {
       // At the cap, a row still violated cannot be pushed further.
       if ((capped && inner != Inner::budget) || outer + 1 >= opt.max_outer_iterations) {
         status = SolveStatus::infeasible;
+        st.stop =
+            capped && inner != Inner::budget ? StopReason::penalty_cap : StopReason::outer_budget;
         break;
       }
       update_multipliers(spec, ws, opt, row_now);

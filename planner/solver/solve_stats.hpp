@@ -19,6 +19,7 @@ struct SolveStats {
   int regularised_steps = 0;  // LQ steps whose S needed a diagonal shift
   bool warm_started = false;
   bool warm_dropped = false;  // the warm strategy's rollout left the trust region: solved cold
+  StopReason stop = StopReason::none;  // what ended the iteration
   Scalar max_violation = Scalar(0);  // max over rows and steps 1..K of c (<= 0 feasible)
   int worst_row = -1;
   int worst_step = -1;

@@ -89,6 +89,7 @@ nlohmann::json solution_json(const char* scenario, double t_adv_s, const Spec& s
   if (std::isfinite(double(st.merit))) j["merit"] = double(st.merit);
   j["last_change"] = double(st.last_change);
   j["last_step_scale"] = double(st.last_step_scale);
+  j["stop_reason"] = planner::to_string(st.stop);
   nlohmann::json costs = nlohmann::json::array();
   for (int i = 0; i < P::N; ++i) costs.push_back(double(st.cost[i]));
   j["costs"] = costs;

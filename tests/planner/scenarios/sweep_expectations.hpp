@@ -49,6 +49,7 @@ void expect_status(const Stats& st, SolveStatus want) {
       << "iterations " << st.iterations << ", outer " << st.outer_iterations << ", max violation "
       << st.max_violation << " (row " << st.worst_row << ", step " << st.worst_step << ")";
   if (st.status == SolveStatus::converged) {
+    EXPECT_STREQ(planner::to_string(st.stop), "converged");
     EXPECT_LE(st.max_violation, 1e-3);
     // The convergence test passed on the last step, which may be relaxed
     // down to the default floor of 1/8 (SolverOptions::polish_step_floor).

@@ -225,6 +225,7 @@ TEST(Deadline, ExpiredAtOnceReturnsTheStartingIterate) {
   PollDeadline deadline{0};
   const auto& st = Solver::solve(benign(), ws, SolverOptions<double>{}, deadline);
   EXPECT_EQ(st.status, SolveStatus::deadline);
+  EXPECT_STREQ(to_string(st.stop), "deadline");
   EXPECT_EQ(st.iterations, 0);
   EXPECT_EQ(deadline.polls, 1);
   ASSERT_TRUE(ws.has_solution);

@@ -157,6 +157,7 @@ TEST(ColdStart, CutShortItSaysMaxIterationsAndHowFarItsPlanIsOutside) {
   opt.max_iterations = 3;
   const auto& st = IlqSolver<Intersection>::solve(spec, ws, opt);
   EXPECT_EQ(st.status, SolveStatus::max_iterations);
+  EXPECT_STREQ(to_string(st.stop), "iteration_budget");
   EXPECT_EQ(st.iterations, 3);
   EXPECT_GT(st.max_violation, opt.tol_constraint);
   EXPECT_EQ(st.max_violation, test::plan_violation(spec, ws.solution));

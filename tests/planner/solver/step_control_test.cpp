@@ -3,6 +3,7 @@
 //   max(v + step_violation_slack, step_violation_factor * v);
 // - a warm strategy whose rollout from the new x_0 leaves the trust region
 //   around its plan is dropped for a cold start;
+// - a solve that finds no step it may take ends at once, and says so;
 // - shift_solution's new tail steps are the coasting they say they are.
 #include <gtest/gtest.h>
 
@@ -64,6 +65,29 @@ TEST(StepControl, WarmStrategyThatCannotBeFollowedIsDroppedForAColdStart) {
   const auto& kept = Solver::resolve(spec, warm, opt);
   EXPECT_FALSE(kept.warm_dropped);
   EXPECT_EQ(kept.status, SolveStatus::converged);
+}
+
+// A solve that finds no step it may take ends there, long before its
+// budget, and says why (StopReason::stalled), with the status its rows
+// give. A solve that its budget ends says that instead.
+TEST(StepControl, NoStepInsideTheTrustRegionEndsStalledBeforeTheBudget) {
+  static Solver::WS ws;
+  const Spec spec = scenario::oncoming<double, 150>(steps_before(1.0, 0.1));
+  SolverOptions<double> opt;
+  opt.trust_radius = 1e-6;  // m: no LQ step from the cold start fits, even halved and damped
+  const auto& st = Solver::solve(spec, ws, opt);
+  EXPECT_STREQ(to_string(st.stop), "stalled");
+  EXPECT_LT(st.iterations, opt.max_iterations);
+  EXPECT_EQ(st.status, st.max_violation > opt.tol_constraint ? SolveStatus::infeasible
+                                                             : SolveStatus::max_iterations)
+      << to_string(st.status) << ", violation " << st.max_violation;
+
+  SolverOptions<double> short_budget;
+  short_budget.max_iterations = 3;
+  const auto& cut = Solver::solve(spec, ws, short_budget);
+  EXPECT_EQ(cut.status, SolveStatus::max_iterations);
+  EXPECT_STREQ(to_string(cut.stop), "iteration_budget");
+  EXPECT_EQ(cut.iterations, 3);
 }
 
 TEST(StepControl, ShiftedTailCoasts) {
