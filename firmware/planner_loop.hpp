@@ -472,6 +472,7 @@ class PlannerLoop {
     f.time_us = t;
     f.mode = modes_.mode();
     f.solve_status = std::uint8_t(last_status_);
+    f.solve_stop = std::uint8_t(ws_.stats.stop);
     f.plan_fresh = staged_;
     f.solve_us = last_solve_us_;
     f.iterations = std::uint16_t(ws_.stats.iterations);

@@ -59,6 +59,7 @@ struct StatusFrame {
   Micros time_us = 0;  // cycle start
   Mode mode = Mode::init;
   std::uint8_t solve_status = 0;  // planner::SolveStatus
+  std::uint8_t solve_stop = 0;    // planner::StopReason: what ended that solve
   bool plan_fresh = false;        // this cycle's solve is being executed
   std::uint32_t solve_us = 0;
   std::uint16_t iterations = 0;

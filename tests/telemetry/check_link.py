@@ -5,7 +5,8 @@ record itself, not the monitor's own verdict.
 
   check_link.py loopback  --domain N --monitor M --out DIR -- PUBLISHER ARGS...
       vigil-monitor records while the publisher runs: every PlannerStatus
-      (seq 0..cycles-1, no gap) and every Event arrives.
+      (seq 0..cycles-1, no gap, each with what ended its solve) and every
+      Event arrives.
   check_link.py late-join --domain N --monitor M --out DIR --after S -- PUBLISHER ARGS...
       the monitor joins S seconds into the run and still gets the newest
       statuses at once (transient-local), then every later one.
@@ -109,6 +110,13 @@ def case_loopback(args, cmd):
     contiguous(events, 0, events_n - 1, "event")
     if by.get("gap"):
         fail("the monitor recorded gaps: %s" % by["gap"][:3])
+    stops = {"none", "converged", "iteration_budget", "stalled", "penalty_cap", "outer_budget",
+             "deadline", "diverged"}
+    bad = [s["seq"] for s in by["status"] if s.get("solve_stop") not in stops]
+    if bad:
+        fail("statuses without a known solve_stop: seq %s" % bad[:5])
+    if not any(s["solve_stop"] == "converged" for s in by["status"]):
+        fail("no status says its solve converged")
     last = by["status"][-1]["counters"]
     if last["telemetry_drops"] != 0 or last["telemetry_down_cycles"] != 0:
         fail("the loop counted drops or link-down cycles: %s" % last)

@@ -103,8 +103,12 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
   out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu samples)  last %.2f ms\n",
                 percentile(solve_ms_, 0.5), percentile(solve_ms_, 0.99), percentile(solve_ms_, 1.0),
                 solve_ms_.size(), s.solve_us * 1e-3);
+  // What ended the solve, where the status alone does not say it.
+  const std::string status = planner::to_string(planner::SolveStatus(s.solve_status));
+  const std::string stop = planner::to_string(planner::StopReason(s.solve_stop));
+  const std::string outcome = stop == status ? status : status + " (stop: " + stop + ")";
   out += format("plan        %s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
-                planner::to_string(planner::SolveStatus(s.solve_status)), unsigned(s.iterations),
+                outcome.c_str(), unsigned(s.iterations),
                 s.max_violation, s.min_separation_m, s.plan_fresh ? "" : " (not fresh)");
   out += format(
       "deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks "

@@ -17,6 +17,7 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
             {"time_us", s.time_us},
             {"mode", mode_name(s.mode)},
             {"solve_status", planner::to_string(planner::SolveStatus(s.solve_status))},
+            {"solve_stop", planner::to_string(planner::StopReason(s.solve_stop))},
             {"plan_fresh", s.plan_fresh},
             {"solve_us", s.solve_us},
             {"iterations", s.iterations},
