@@ -206,6 +206,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     line["solve_ms"] = loop.last_solve_us() * 1e-3;
     line["iterations"] = st.iterations;
     line["status"] = planner::to_string(loop.last_status());
+    line["stop"] = planner::to_string(st.stop);
     line["max_violation"] = double(st.max_violation);
     line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
     log << line.dump() << '\n';
