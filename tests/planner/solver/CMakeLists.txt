@@ -18,7 +18,7 @@ if(VIGIL_LONG_TESTS)
   # The cold start settles every player; cold solves from a moving state.
   vigil_test(vigil-test-cold-start solver cold_start_test.cpp)
 
-  # Step guards: the violation ceiling, dropped warm starts, the coasting tail.
+  # Step guards: the violation ceiling, dropped warm starts, a stall, the coasting tail.
   vigil_test(vigil-test-step-control solver step_control_test.cpp)
 
   # 200 receding-horizon re-solves with warm starts (math.md §7).
