@@ -90,11 +90,15 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps),
     std::fprintf(stderr, "vigil-solve: writing %s failed\n", args.out.c_str());
     return 2;
   }
+  // What ended the solve, where the status alone does not say it.
+  const std::string status = j["status"].get<std::string>();
+  const std::string stop = planner::to_string(st.stop);
+  const std::string outcome = stop == status ? status : status + " (stop: " + stop + ")";
   std::printf(
       "%s t_adv=%.2f s K=%d: %s, %d iterations (%d outer, %d backtracks), max violation %.3g, %.1f "
       "ms\n",
-      args.scenario.c_str(), args.t_adv_s, Spec::P::K, j["status"].get<std::string>().c_str(),
-      st.iterations, st.outer_iterations, st.backtracks, double(st.max_violation), ms);
+      args.scenario.c_str(), args.t_adv_s, Spec::P::K, outcome.c_str(), st.iterations,
+      st.outer_iterations, st.backtracks, double(st.max_violation), ms);
   return 0;
 }
 
