@@ -183,6 +183,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   world->car_state(0, ego0);
   const double s_start = arc_length_m(ego_lane, ego0[0], ego0[1]);
   std::vector<double> solve_ms;
+  json solve_stops = json::object();  // what ended the cycles' solves, by reason
   const auto wall_start = std::chrono::steady_clock::now();
   const bool tty = isatty(STDERR_FILENO) != 0;
   for (int c = 0; c < cycles; ++c) {
@@ -207,6 +208,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     line["iterations"] = st.iterations;
     line["status"] = planner::to_string(loop.last_status());
     line["stop"] = planner::to_string(st.stop);
+    solve_stops[planner::to_string(st.stop)] = solve_stops.value(planner::to_string(st.stop), 0) + 1;
     line["max_violation"] = double(st.max_violation);
     line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
     log << line.dump() << '\n';
@@ -253,6 +255,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
   summary["solves_over_budget"] =
       std::count_if(solve_ms.begin(), solve_ms.end(), [&](double v) { return v > budget_ms; });
+  summary["solve_stops"] = solve_stops;
   summary["cold_restarts"] = k.cold_restarts;
   summary["commands_saturated"] = k.commands_saturated;
   summary["overruns"] = k.overruns;

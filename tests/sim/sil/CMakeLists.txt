@@ -136,8 +136,10 @@ endforeach()
 sil_test(sil-paced-clock-makes-deadlines-fall
   "${sil} --behavior cooperative --t-adv 0 --duration 6 ${quiet} --out ${runs}/lockstep-6s"
   "${check} expect ${runs}/lockstep-6s overruns eq 0"
+  "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 60"
   "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 100 ${quiet} --out ${runs}/paced-6s"
   "${check} expect ${runs}/paced-6s overruns ge 1"
+  "${check} expect ${runs}/paced-6s solve_stops.deadline ge 1"
   "${check} expect ${runs}/paced-6s compute_scale eq 100"
   "${check} finite ${runs}/paced-6s")
 
