@@ -82,6 +82,7 @@ def finish_monitor(mon):
     sys.stdout.write(out)
     if mon.returncode != 0:
         fail("the monitor exited with %d" % mon.returncode)
+    return out
 
 
 def contiguous(seqs, first, last, what):
@@ -98,7 +99,7 @@ def case_loopback(args, cmd):
     pub = run_publisher(cmd)
     if pub.returncode != 0:
         fail("publisher exited with %d" % pub.returncode)
-    finish_monitor(mon)
+    mon_out = finish_monitor(mon)
     cycles, summary = cycles_of(pub, args.out)
     status_n, events_n = events_written(pub)
     by = read_record(record)
@@ -117,6 +118,14 @@ def case_loopback(args, cmd):
         fail("statuses without a known solve_stop: seq %s" % bad[:5])
     if not any(s["solve_stop"] == "converged" for s in by["status"]):
         fail("no status says its solve converged")
+    # The monitor's exit line counts the same reasons as its record.
+    m = re.search(r"solves by stop: (.*)$", mon_out, re.M)
+    counted = {}
+    for s in by["status"]:
+        counted[s["solve_stop"]] = counted.get(s["solve_stop"], 0) + 1
+    said = dict((k, int(v)) for k, v in (p.rsplit(" ", 1) for p in m.group(1).split(", "))) if m else None
+    if said != counted:
+        fail("the monitor's exit line says %s, its record %s" % (m.group(1) if m else None, counted))
     last = by["status"][-1]["counters"]
     if last["telemetry_drops"] != 0 or last["telemetry_down_cycles"] != 0:
         fail("the loop counted drops or link-down cycles: %s" % last)

@@ -65,6 +65,7 @@ std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s,
   const std::uint32_t missing = status_seq_.see(s.seq);
   if (missing > 0) last_gap_ = format("%u status samples lost before seq %u", missing, s.seq);
   last_ = s;
+  if (s.solve_stop < stops_.size()) ++stops_[s.solve_stop];
   solve_ms_.push_back(s.solve_us * 1e-3);
   recent_.emplace_back(s.time_us, rx);
   if (recent_.size() > kRecent) recent_.pop_front();
@@ -132,14 +133,19 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
 }
 
 std::string MonitorState::summary() const {
+  std::string stops;
+  for (std::size_t r = 0; r < stops_.size(); ++r)
+    if (stops_[r] > 0)
+      stops += format("%s%s %llu", stops.empty() ? "" : ", ",
+                      planner::to_string(planner::StopReason(r)), (unsigned long long)stops_[r]);
   return format(
       "vigil-monitor: status %llu received (seq %u..%u), %llu lost in %llu gaps, %llu restarts; "
-      "events %llu received, %llu lost; plans %llu; states %llu",
+      "events %llu received, %llu lost; plans %llu; states %llu; solves by stop: %s",
       (unsigned long long)status_seq_.received, status_seq_.first, status_seq_.last,
       (unsigned long long)status_seq_.lost, (unsigned long long)status_seq_.gaps,
       (unsigned long long)status_seq_.restarts, (unsigned long long)event_seq_.received,
       (unsigned long long)event_seq_.lost, (unsigned long long)plan_seq_.received,
-      (unsigned long long)states_seq_.received);
+      (unsigned long long)states_seq_.received, stops.empty() ? "none received" : stops.c_str());
 }
 
 }  // namespace vigil::monitor

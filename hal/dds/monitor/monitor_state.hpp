@@ -1,12 +1,15 @@
 #pragma once
 // What vigil-monitor knows about the run it watches: the newest samples,
 // sequence accounting per topic, solve-time statistics, the last events.
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <deque>
 #include <string>
 #include <vector>
 
 #include "hal/dds/monitor/seq_tracker.hpp"
+#include "planner/core/status.hpp"
 #include "vigil_telemetry.h"
 
 namespace vigil::monitor {
@@ -37,6 +40,8 @@ class MonitorState {
   std::deque<std::pair<std::uint64_t, Clock::time_point>> recent_;  // loop time, arrival
   std::deque<vigil_telemetry_Event> events_;                        // newest last
   std::string last_gap_;
+  // Statuses received by what ended their solve (planner::StopReason).
+  std::array<std::uint64_t, int(planner::StopReason::diverged) + 1> stops_{};
 };
 
 const char* mode_name(int mode);
