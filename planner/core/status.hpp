@@ -27,6 +27,7 @@ enum class StopReason : std::uint8_t {
   deadline,          // the caller's deadline expired
   diverged,          // a rollout or the LQ step became non-finite
 };
+constexpr int kStopReasons = int(StopReason::diverged) + 1;
 
 // What was wrong with a rejected problem (status invalid_input), or a
 // note on an accepted one.

@@ -207,8 +207,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     line["solve_ms"] = loop.last_solve_us() * 1e-3;
     line["iterations"] = st.iterations;
     line["status"] = planner::to_string(loop.last_status());
-    line["stop"] = planner::to_string(st.stop);
-    solve_stops[planner::to_string(st.stop)] = solve_stops.value(planner::to_string(st.stop), 0) + 1;
+    const char* stop = planner::to_string(st.stop);
+    line["stop"] = stop;
+    solve_stops[stop] = solve_stops.value(stop, 0) + 1;
     line["max_violation"] = double(st.max_violation);
     line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
     log << line.dump() << '\n';

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dds_rig.hpp"
+#include "planner/core/status.hpp"
 
 namespace vigil::test {
 namespace {
@@ -16,7 +17,7 @@ hal::StatusFrame status(std::uint32_t seq) {
   f.time_us = 100000ull * seq;
   f.mode = hal::Mode::active;
   f.solve_us = 1000 + seq;
-  f.solve_stop = std::uint8_t(seq % 8);
+  f.solve_stop = std::uint8_t(seq % planner::kStopReasons);
   f.counters.cycles = seq + 1;
   return f;
 }
@@ -46,7 +47,7 @@ TEST(DdsLink, EveryStatusAndEventArrivesInOrder) {
   for (std::uint32_t s = 0; s < kStatus; ++s) {
     EXPECT_EQ(got.status[s].seq, s);
     EXPECT_EQ(got.status[s].solve_us, 1000 + s);
-    EXPECT_EQ(got.status[s].solve_stop, s % 8);
+    EXPECT_EQ(got.status[s].solve_stop, s % planner::kStopReasons);
     EXPECT_EQ(got.status[s].counters.cycles, s + 1);
     EXPECT_EQ(got.status[s].mode, vigil_telemetry_MODE_ACTIVE);
   }

@@ -41,7 +41,7 @@ class MonitorState {
   std::deque<vigil_telemetry_Event> events_;                        // newest last
   std::string last_gap_;
   // Statuses received by what ended their solve (planner::StopReason).
-  std::array<std::uint64_t, int(planner::StopReason::diverged) + 1> stops_{};
+  std::array<std::uint64_t, planner::kStopReasons> stops_{};
 };
 
 const char* mode_name(int mode);
