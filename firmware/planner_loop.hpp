@@ -97,6 +97,7 @@ class PlannerLoop {
     release_us_ = t_c + cfg_.solve_budget_us;
 
     serve_ticks(t_c, false);  // the tick at t_c, with the plan being executed
+    solved_ = false;
     const CycleOutcome outcome = replan(t_c);
     const hal::Mode before = modes_.mode();
     const hal::Mode after = modes_.step(outcome);
@@ -127,6 +128,10 @@ class PlannerLoop {
   Scalar min_separation_m() const { return min_separation_m_; }
   planner::SolveStatus last_status() const { return last_status_; }
   std::uint32_t last_solve_us() const { return last_solve_us_; }
+  // Whether the last cycle called the solver. SAFE_STOP and a rejected input
+  // do not, and then last_stats(), last_status() and last_solve_us() still
+  // describe an earlier cycle's solve.
+  bool solved_this_cycle() const { return solved_; }
 
  private:
   // The solver polls expired() between iterations and calls service()
@@ -226,6 +231,7 @@ class PlannerLoop {
     const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
                           : Solver::solve(spec_, ws_, opt_, deadline);
     const hal::Micros solve_us = stopwatch().now_us() - t0;
+    solved_ = true;
     if (st.warm_dropped) ++counters_.cold_restarts;  // the solver found the warm start unusable
     record_solve(counters_, solve_us);
     last_solve_us_ = clamp_us(solve_us);
@@ -261,6 +267,7 @@ class PlannerLoop {
     const hal::Micros t0 = stopwatch().now_us();
     const auto& st = Solver::solve(spec_, ws_, opt_);
     last_solve_us_ = clamp_us(stopwatch().now_us() - t0);
+    solved_ = true;
     last_status_ = st.status;
     ws_holds_guess_ = usable(st, false, Scalar(0));
     ws_guess_is_plan_ = false;
@@ -473,6 +480,7 @@ class PlannerLoop {
     f.mode = modes_.mode();
     f.solve_status = std::uint8_t(last_status_);
     f.solve_stop = std::uint8_t(ws_.stats.stop);
+    f.solved = solved_;
     f.plan_fresh = staged_;
     f.solve_us = last_solve_us_;
     f.iterations = std::uint16_t(ws_.stats.iterations);
@@ -522,6 +530,7 @@ class PlannerLoop {
   bool ws_guess_is_plan_ = false;  // ... and it is the executed plan's (times apply)
   bool resync_ = false, after_resync_ = false;
   bool cold_next_ = false;  // the last warm solve did not converge
+  bool solved_ = false;     // this cycle called the solver
   planner::SolveStatus last_status_ = planner::SolveStatus::invalid_input;
   std::uint32_t last_solve_us_ = 0;
   std::uint32_t status_seq_ = 0, event_seq_ = 0, plan_seq_ = 0, states_seq_ = 0;

@@ -60,7 +60,10 @@ struct StatusFrame {
   Mode mode = Mode::init;
   std::uint8_t solve_status = 0;  // planner::SolveStatus
   std::uint8_t solve_stop = 0;    // planner::StopReason: what ended that solve
-  bool plan_fresh = false;        // this cycle's solve is being executed
+  // This cycle called the solver. When it did not (SAFE_STOP, a rejected
+  // input), the solve fields below are the last solve's.
+  bool solved = false;
+  bool plan_fresh = false;  // this cycle's solve is being executed
   std::uint32_t solve_us = 0;
   std::uint16_t iterations = 0;
   double max_violation = 0;  // of the executed plan (m, m/s, rad)

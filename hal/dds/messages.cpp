@@ -46,6 +46,7 @@ void to_message(const StatusFrame& in, vigil_telemetry_PlannerStatus& out) {
   out.mode = mode_of(in.mode);
   out.solve_status = in.solve_status;
   out.solve_stop = in.solve_stop;
+  out.solved = in.solved;
   out.plan_fresh = in.plan_fresh;
   out.solve_us = in.solve_us;
   out.iterations = in.iterations;

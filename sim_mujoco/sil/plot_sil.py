@@ -59,11 +59,13 @@ def main(run_dir):
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 3))
-    ax.plot(t, [r["solve_ms"] for r in rows], ".", ms=3)
+    solved = [r for r in rows if r.get("solved", True)]  # SAFE_STOP and rejected inputs do not solve
+    ax.plot([r["t"] for r in solved], [r["solve_ms"] for r in solved], ".", ms=3)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("solve time (ms, wall)")
-    ax.set_title(f"{title}: p50 {summary['solve_ms']['p50']:.2f}, p99 {summary['solve_ms']['p99']:.2f}, "
-                 f"max {summary['solve_ms']['max']:.2f} ms", fontsize=9)
+    ax.set_title(f"{title}: {len(solved)} solves, p50 {summary['solve_ms']['p50']:.2f}, "
+                 f"p99 {summary['solve_ms']['p99']:.2f}, max {summary['solve_ms']['max']:.2f} ms",
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(f"{run_dir}/solve_time.png", dpi=110)
     plt.close(fig)

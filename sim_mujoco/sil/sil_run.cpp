@@ -189,7 +189,10 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   for (int c = 0; c < cycles; ++c) {
     loop.run_cycle();
     const auto& st = loop.last_stats();
-    solve_ms.push_back(loop.last_solve_us() * 1e-3);
+    // A cycle without a solve (SAFE_STOP, a rejected input) still holds the
+    // last solve's numbers; they are that solve's, counted once.
+    const bool solved = loop.solved_this_cycle();
+    if (solved) solve_ms.push_back(loop.last_solve_us() * 1e-3);
     json line;
     line["t"] = double(clock.now_us()) * 1e-6;
     json agents = json::array();
@@ -204,21 +207,28 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     line["command"] = {cmd.steer_rate_rad_s, cmd.jerk_m_s3};
     line["safe_stop"] = cmd.safe_stop;
     line["mode"] = hal::to_string(loop.mode());
-    line["solve_ms"] = loop.last_solve_us() * 1e-3;
-    line["iterations"] = st.iterations;
-    line["status"] = planner::to_string(loop.last_status());
-    const char* stop = planner::to_string(st.stop);
-    line["stop"] = stop;
-    solve_stops[stop] = solve_stops.value(stop, 0) + 1;
-    line["max_violation"] = double(st.max_violation);
+    line["solved"] = solved;
+    if (solved) {
+      line["solve_ms"] = loop.last_solve_us() * 1e-3;
+      line["iterations"] = st.iterations;
+      line["status"] = planner::to_string(loop.last_status());
+      const char* stop = planner::to_string(st.stop);
+      line["stop"] = stop;
+      solve_stops[stop] = solve_stops.value(stop, 0) + 1;
+      line["max_violation"] = double(st.max_violation);
+    } else {
+      for (const char* key : {"solve_ms", "iterations", "status", "stop", "max_violation"})
+        line[key] = nullptr;
+    }
     line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
     log << line.dump() << '\n';
     if (!o.quiet && (c + 1) % 10 == 0) {
       // On a terminal one line, rewritten; into a file or a pipe, a line each.
-      std::fprintf(stderr,
-                   "%svigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%6.2f ms%s%s",
+      char solve[16] = "none";
+      if (solved) std::snprintf(solve, sizeof solve, "%.2f ms", loop.last_solve_us() * 1e-3);
+      std::fprintf(stderr, "%svigil-sil: t=%5.1f/%.1f s mode=%-9s sep_min=%6.2f m solve=%9s%s%s",
                    tty ? "\r" : "", double(clock.now_us()) * 1e-6, o.duration_s,
-                   hal::to_string(loop.mode()), m.min_separation_m, loop.last_solve_us() * 1e-3,
+                   hal::to_string(loop.mode()), m.min_separation_m, solve,
                    m.collision ? " COLLISION" : "", tty ? "" : "\n");
       std::fflush(stderr);
     }
@@ -254,6 +264,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   // Lockstep time stands still while the loop computes, so no solve meets
   // its deadline in SIL; what a real-time target would have overrun shows here.
   const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
+  summary["solves"] = solve_ms.size();
   summary["solves_over_budget"] =
       std::count_if(solve_ms.begin(), solve_ms.end(), [&](double v) { return v > budget_ms; });
   summary["solve_stops"] = solve_stops;

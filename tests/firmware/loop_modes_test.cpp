@@ -20,6 +20,7 @@ TEST(PlannerLoop, InitSolvesOnceThenReadyThenActive) {
   rig.cycles(1);
   EXPECT_EQ(rig.loop().mode(), Mode::ready);
   EXPECT_EQ(rig.actuator.count, 0u);  // not in control during INIT
+  EXPECT_TRUE(rig.telemetry.status.newest().solved);  // INIT's own solve
   rig.cycles(1);
   EXPECT_EQ(rig.loop().mode(), Mode::active);
   EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::converged);
@@ -56,6 +57,9 @@ TEST_P(RejectedInput, IsCountedNeverSolvedAndFallsBackThenRecovers) {
   rig.cycles(1);
   const hal::LoopCounters& c = rig.loop().counters();
   EXPECT_EQ(c.solves, solves) << "a rejected input reached the solver";
+  EXPECT_FALSE(rig.loop().solved_this_cycle());
+  EXPECT_FALSE(rig.telemetry.status.newest().solved)
+      << "the status passes the last solve off as new";
   EXPECT_EQ(c.rejected_inputs, 1u);
   EXPECT_EQ(c.rejected_by_reason[int(reason)], 1u);
   EXPECT_EQ(rig.loop().mode(), Mode::degraded);
@@ -67,6 +71,7 @@ TEST_P(RejectedInput, IsCountedNeverSolvedAndFallsBackThenRecovers) {
   rig.cycles(1);
   EXPECT_EQ(rig.loop().mode(), Mode::active);
   EXPECT_EQ(rig.loop().counters().solves, solves + 1);
+  EXPECT_TRUE(rig.telemetry.status.newest().solved);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -92,8 +97,11 @@ TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesAwayFromTheOtherCar) {
   EXPECT_EQ(rig.loop().counters().fallbacks, unsigned(cfg.max_fallback_cycles));
   rig.states.fault = Fault::none;  // SAFE_STOP is latched
   const double v0 = rig.plant.state()(3);
+  const auto solves = rig.loop().counters().solves;
   rig.cycles(30);  // 3 s: from ~3 m/s at <= 3 m/s^2 with a 2 m/s^3 jerk limit
   EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+  EXPECT_EQ(rig.loop().counters().solves, solves) << "SAFE_STOP does not plan";
+  EXPECT_FALSE(rig.telemetry.status.newest().solved);
   EXPECT_GT(rig.actuator.safe_stop_count, 250u);
   EXPECT_LE(rig.actuator.max_abs_jerk, cfg.safe_stop_jerk_m_s3 + 1e-12);
   const auto& x = rig.plant.state();

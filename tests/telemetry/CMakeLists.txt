@@ -63,8 +63,8 @@ if(TARGET vigil-sil)
   set(sil $<TARGET_FILE:vigil-sil>)
   set(sil_run --t-adv 0 --behavior cooperative --duration 5 --no-plots --quiet)
   link_test(telemetry-sil-loopback-loses-nothing 120 ${VIGIL_DDS_LOOPBACK_URI}
-    ${check} loopback --domain 120 --monitor ${monitor} --out ${runs}/sil-loopback --
-    ${sil} ${sil_run} --telemetry --domain 120 --out ${runs}/sil-loopback)
+    ${check} loopback --domain 120 --monitor ${monitor} --out ${runs}/sil-loopback --min-unsolved 2 --
+    ${sil} ${sil_run} --nan-window 2,2.3 --telemetry --domain 120 --out ${runs}/sil-loopback)
   link_test(telemetry-sil-link-down-runs-on 121 ${bad_uri}
     ${check} link-down --out ${runs}/sil-down --
     ${sil} ${sil_run} --telemetry --domain 121 --out ${runs}/sil-down)

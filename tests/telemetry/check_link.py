@@ -6,7 +6,8 @@ record itself, not the monitor's own verdict.
   check_link.py loopback  --domain N --monitor M --out DIR -- PUBLISHER ARGS...
       vigil-monitor records while the publisher runs: every PlannerStatus
       (seq 0..cycles-1, no gap, each with what ended its solve) and every
-      Event arrives.
+      Event arrives. --min-unsolved N: at least N statuses say their cycle
+      did not solve (rejected inputs, SAFE_STOP).
   check_link.py late-join --domain N --monitor M --out DIR --after S -- PUBLISHER ARGS...
       the monitor joins S seconds into the run and still gets the newest
       statuses at once (transient-local), then every later one.
@@ -118,11 +119,22 @@ def case_loopback(args, cmd):
         fail("statuses without a known solve_stop: seq %s" % bad[:5])
     if not any(s["solve_stop"] == "converged" for s in by["status"]):
         fail("no status says its solve converged")
-    # The monitor's exit line counts the same reasons as its record.
+    # A status says whether its cycle solved; the loop's solve counter agrees
+    # (the first status is INIT's solve, which the counter leaves out).
+    for prev, s in zip(by["status"], by["status"][1:]):
+        if s.get("solved") != (s["counters"]["solves"] > prev["counters"]["solves"]):
+            fail("status seq %d says solved=%s, its counters %d solves after %d" %
+                 (s["seq"], s.get("solved"), s["counters"]["solves"], prev["counters"]["solves"]))
+    unsolved = sum(1 for s in by["status"] if not s["solved"])
+    if unsolved < args.min_unsolved:
+        fail("%d statuses say their cycle did not solve, expected at least %d" %
+             (unsolved, args.min_unsolved))
+    # The monitor's exit line counts the same reasons as its record, each solve once.
     m = re.search(r"solves by stop: (.*)$", mon_out, re.M)
     counted = {}
     for s in by["status"]:
-        counted[s["solve_stop"]] = counted.get(s["solve_stop"], 0) + 1
+        if s["solved"]:
+            counted[s["solve_stop"]] = counted.get(s["solve_stop"], 0) + 1
     said = dict((k, int(v)) for k, v in (p.rsplit(" ", 1) for p in m.group(1).split(", "))) if m else None
     if said != counted:
         fail("the monitor's exit line says %s, its record %s" % (m.group(1) if m else None, counted))
@@ -206,6 +218,7 @@ def main():
     ap.add_argument("--monitor")
     ap.add_argument("--out", required=True)
     ap.add_argument("--after", type=float, default=5.0)
+    ap.add_argument("--min-unsolved", type=int, default=0)
     args = ap.parse_args(argv[:split])
     cmd = argv[split + 1:]
     os.makedirs(args.out, exist_ok=True)

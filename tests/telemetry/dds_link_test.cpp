@@ -18,6 +18,7 @@ hal::StatusFrame status(std::uint32_t seq) {
   f.mode = hal::Mode::active;
   f.solve_us = 1000 + seq;
   f.solve_stop = std::uint8_t(seq % planner::kStopReasons);
+  f.solved = seq % 3 != 0;
   f.counters.cycles = seq + 1;
   return f;
 }
@@ -48,6 +49,7 @@ TEST(DdsLink, EveryStatusAndEventArrivesInOrder) {
     EXPECT_EQ(got.status[s].seq, s);
     EXPECT_EQ(got.status[s].solve_us, 1000 + s);
     EXPECT_EQ(got.status[s].solve_stop, s % planner::kStopReasons);
+    EXPECT_EQ(got.status[s].solved, s % 3 != 0);
     EXPECT_EQ(got.status[s].counters.cycles, s + 1);
     EXPECT_EQ(got.status[s].mode, vigil_telemetry_MODE_ACTIVE);
   }

@@ -65,8 +65,11 @@ std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s,
   const std::uint32_t missing = status_seq_.see(s.seq);
   if (missing > 0) last_gap_ = format("%u status samples lost before seq %u", missing, s.seq);
   last_ = s;
-  if (s.solve_stop < stops_.size()) ++stops_[s.solve_stop];
-  solve_ms_.push_back(s.solve_us * 1e-3);
+  // A cycle without a solve repeats the last solve's fields: count each solve once.
+  if (s.solved) {
+    if (s.solve_stop < stops_.size()) ++stops_[s.solve_stop];
+    solve_ms_.push_back(s.solve_us * 1e-3);
+  }
   recent_.emplace_back(s.time_us, rx);
   if (recent_.size() > kRecent) recent_.pop_front();
   return missing;
@@ -101,16 +104,17 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
   out += format("mode        %-10s seq %u  t %.1f s  cycles %u\n", mode_name(s.mode), s.seq,
                 double(s.time_us) * 1e-6, c.cycles);
   out += format("cycle rate  %.1f Hz (loop clock)  %.1f Hz received\n", loop_hz, rx_hz);
-  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu samples)  last %.2f ms\n",
+  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu solves)  last %.2f ms\n",
                 percentile(solve_ms_, 0.5), percentile(solve_ms_, 0.99), percentile(solve_ms_, 1.0),
                 solve_ms_.size(), s.solve_us * 1e-3);
   // What ended the solve, where the status alone does not say it.
   const std::string status = planner::to_string(planner::SolveStatus(s.solve_status));
   const std::string stop = planner::to_string(planner::StopReason(s.solve_stop));
   const std::string outcome = stop == status ? status : status + " (stop: " + stop + ")";
-  out += format("plan        %s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
-                outcome.c_str(), unsigned(s.iterations),
-                s.max_violation, s.min_separation_m, s.plan_fresh ? "" : " (not fresh)");
+  out += format("plan        %s%s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
+                s.solved ? "" : "no solve this cycle; the last: ", outcome.c_str(),
+                unsigned(s.iterations), s.max_violation, s.min_separation_m,
+                s.plan_fresh ? "" : " (not fresh)");
   out += format(
       "deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks "
       "%u\n",

@@ -18,6 +18,7 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
             {"mode", mode_name(s.mode)},
             {"solve_status", planner::to_string(planner::SolveStatus(s.solve_status))},
             {"solve_stop", planner::to_string(planner::StopReason(s.solve_stop))},
+            {"solved", s.solved},
             {"plan_fresh", s.plan_fresh},
             {"solve_us", s.solve_us},
             {"iterations", s.iterations},

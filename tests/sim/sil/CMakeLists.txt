@@ -124,6 +124,7 @@ foreach(run cooperative:0 cooperative:0.5 cooperative:1 distracted:0 distracted:
   sil_test(sil-intersection-${b}-seed1-tadv-${t}-no-collision
     "${sil} ${crossing} --behavior ${b} --seed 1 --t-adv ${t} --out ${runs}/intersection-${b}-${t}"
     "${check} expect ${runs}/intersection-${b}-${t} collision eq false"
+    "${check} solves ${runs}/intersection-${b}-${t}"
     "${check} finite ${runs}/intersection-${b}-${t}")
 endforeach()
 
@@ -151,6 +152,7 @@ sil_test(sil-injected-faults-are-rejected
   "${check} expect ${runs}/faults rejected_inputs gt 0"
   "${check} expect ${runs}/faults collision eq false"
   "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
+  "${check} solves ${runs}/faults"
   "${check} finite ${runs}/faults")
 
 # Scenario files: the checked-in oncoming file, at its own t_adv_s, runs

@@ -6,6 +6,8 @@
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
   check_sil.py finite RUN               every logged state and command is finite
+  check_sil.py solves RUN               each cycle solved unless it started in SAFE_STOP or its
+                                        input was rejected; the summary counts each solve once
   check_sil.py campaign DIR RUNS        DIR/campaign.json holds RUNS runs and in none did the ego
                                         drive into another (contact with the ego standing, a car
                                         rammed by one aimed at it, is listed but allowed)
@@ -21,7 +23,7 @@ def load_log(run):
     rows = []
     for line in open(f"{run}/log.jsonl"):
         r = json.loads(line)
-        r.pop("solve_ms")  # wall clock: the only field allowed to differ
+        r.pop("solve_ms", None)  # wall clock: the only field allowed to differ
         rows.append(r)
     return rows
 
@@ -66,6 +68,25 @@ def main(argv):
             if not all(math.isfinite(v) for v in values):
                 sys.exit(f"non-finite value at line {i + 1}: {r}")
         print("all finite")
+        return
+    if len(argv) == 3 and argv[1] == "solves":
+        rows = [json.loads(line) for line in open(f"{argv[2]}/log.jsonl")]
+        s = json.load(open(f"{argv[2]}/summary.json"))
+        solve_keys = ("solve_ms", "iterations", "status", "stop", "max_violation")
+        for i, r in enumerate(rows):
+            if not r["solved"] and any(r[k] is not None for k in solve_keys):
+                sys.exit(f"line {i + 1} did not solve but carries solve fields: {r}")
+            if r["solved"] and any(r[k] is None for k in solve_keys):
+                sys.exit(f"line {i + 1} solved but lacks solve fields: {r}")
+        solved = sum(r["solved"] for r in rows)
+        in_stop = sum(prev["mode"] == "SAFE_STOP" for prev in rows[:-1])
+        stops = sum(s["solve_stops"].values())
+        print(f"{len(rows)} cycles: {solved} solved, {s['rejected_inputs']} rejected, "
+              f"{in_stop} started in SAFE_STOP; summary: {s['solves']} solves, {stops} by stop")
+        if not (solved == s["solves"] == stops):
+            sys.exit("the summary does not count each solve once")
+        if solved + s["rejected_inputs"] + in_stop != len(rows):
+            sys.exit("some cycle neither solved nor had a reason not to")
         return
     if len(argv) == 4 and argv[1] == "campaign":
         runs = json.load(open(f"{argv[2]}/campaign.json"))
