@@ -55,7 +55,10 @@ class OncomingRun {
     line.str("t=").fixed(cycle * 0.1, 1).str("s mode=").str(to_string(loop_.mode()));
     line.str(" ego=(").fixed(double(x(0)), 2).str(",").fixed(double(x(1)), 2).str(") v=");
     line.fixed(double(x(3)), 2).str(" sep_min=").fixed(plant_.min_separation_m(), 2);
-    line.str("m status=").str(planner::to_string(loop_.last_status()));
+    // In SAFE_STOP or on a rejected input the cycle does not solve: the
+    // status is then an earlier cycle's, and the line says so.
+    line.str(loop_.solved_this_cycle() ? "m status=" : "m last_status=");
+    line.str(planner::to_string(loop_.last_status()));
     line.str(" it=").integer(loop_.last_stats().iterations);
     line.str(" solve_ms=").fixed(c.solve_us_max * 1e-3, 2).str("max/");
     line.fixed(mean_solve_us(c) * 1e-3, 2).str("mean overruns=").integer(c.overruns);
