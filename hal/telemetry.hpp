@@ -66,9 +66,9 @@ struct StatusFrame {
   bool plan_fresh = false;  // this cycle's solve is being executed
   std::uint32_t solve_us = 0;
   std::uint16_t iterations = 0;
-  double max_violation = 0;  // of the executed plan (m, m/s, rad)
+  double max_violation = 0;  // of the last solve's plan, executed or not (m, m/s, rad)
   std::uint8_t players = 0;
-  std::array<double, kMaxAgents> cost{};  // J_i of this cycle's plan
+  std::array<double, kMaxAgents> cost{};  // J_i of the last solve's plan
   double min_separation_m = 0;            // measured, ego to nearest agent
   LoopCounters counters{};
 };

@@ -130,18 +130,20 @@ endforeach()
 
 # The paced clock (--compute-scale): computation takes simulated time, so
 # solves meet their deadline as on a target. In lockstep no solve overruns;
-# paced at 100 x this machine's time (an ECU far slower than this one) the
-# oncoming warm re-solves (1-2 ms here) overrun their 60 ms, and the loop
-# goes on with its best plans and fallbacks. Wall-time dependent, so only
+# paced at 1000 x this machine's time every solve after INIT's overruns its
+# 60 ms (60 us of wall time; a warm oncoming re-solve takes 0.5-2 ms here),
+# and the loop goes on with its best plans and fallbacks. At 100 x it was a
+# draw of the machine's speed: in a fast spell (re-solves of 0.52 ms) all
+# 60 solves met the deadline (CI of b177e00). Wall-time dependent, so only
 # what any load keeps true is asserted.
 sil_test(sil-paced-clock-makes-deadlines-fall
   "${sil} --behavior cooperative --t-adv 0 --duration 6 ${quiet} --out ${runs}/lockstep-6s"
   "${check} expect ${runs}/lockstep-6s overruns eq 0"
   "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 60"
-  "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 100 ${quiet} --out ${runs}/paced-6s"
+  "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 1000 ${quiet} --out ${runs}/paced-6s"
   "${check} expect ${runs}/paced-6s overruns ge 1"
   "${check} expect ${runs}/paced-6s solve_stops.deadline ge 1"
-  "${check} expect ${runs}/paced-6s compute_scale eq 100"
+  "${check} expect ${runs}/paced-6s compute_scale eq 1000"
   "${check} finite ${runs}/paced-6s")
 
 # NaN states and dropouts injected in the sensors: rejected by the
