@@ -112,9 +112,8 @@ def case_loopback(args, cmd):
     contiguous(events, 0, events_n - 1, "event")
     if by.get("gap"):
         fail("the monitor recorded gaps: %s" % by["gap"][:3])
-    stops = {"none", "converged", "iteration_budget", "stalled", "penalty_cap", "outer_budget",
-             "deadline", "diverged"}
-    bad = [s["seq"] for s in by["status"] if s.get("solve_stop") not in stops]
+    # The monitor names a reason with planner::to_string, "unknown" outside the enum.
+    bad = [s["seq"] for s in by["status"] if s.get("solve_stop") in (None, "unknown")]
     if bad:
         fail("statuses without a known solve_stop: seq %s" % bad[:5])
     if not any(s["solve_stop"] == "converged" for s in by["status"]):
