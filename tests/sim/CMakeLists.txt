@@ -17,11 +17,9 @@ vigil_sim_test(vigil-test-sim-load-errors load_errors_test.cpp)
 vigil_sim_test(vigil-test-sim-no-heap step_no_heap_test.cpp)
 target_link_libraries(vigil-test-sim-no-heap PRIVATE vigil_test_support)
 
-# Mean mj_step time of the oncoming world, printed; its bound is loose
-# (a 2-core machine runs ctest -j2). Real time: not under sanitizers.
-if(NOT VIGIL_SANITIZE)
-  vigil_sim_test(vigil-test-sim-step-time step_time_test.cpp)
-endif()
+# The oncoming world's contacts and constraint-solver iterations, step by
+# step; its mj_step time is printed, not asserted.
+vigil_sim_test(vigil-test-sim-step-work step_work_test.cpp)
 
 # The SIL agents' controllers on their own (where vigil-sil is built).
 if(TARGET vigil_sil)
