@@ -28,9 +28,12 @@ inline constexpr int kRejectReasons = int(RejectReason::count_);
 
 // Deadline accounting of the loop (ArduPilot PerfInfo, PX4 perf counters).
 // Times in µs; "solve" is the solver call, "interval" is between cycle starts.
+// The solve counters hold the deadline-bound solves only: INIT's start-up
+// solve runs on its iteration budget with no deadline (its status still
+// says `solved`), and its time would say nothing about the cycle's.
 struct LoopCounters {
   std::uint32_t cycles = 0;
-  std::uint32_t solves = 0;
+  std::uint32_t solves = 0;  // from READY on; INIT's solve is not among them
   std::uint32_t solve_us_min = 0;
   std::uint32_t solve_us_max = 0;
   std::uint64_t solve_us_sum = 0;  // mean = sum / solves
