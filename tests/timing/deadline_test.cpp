@@ -1,9 +1,12 @@
 // The loop on the real monotonic clock (posix HAL). Assertions are about
 // deadlines with margins wide enough for a loaded 2-core machine: a warm
-// oncoming solve takes ~2 ms of its 60 ms budget; an intersection re-solve
-// (~150 ms of work) must be stopped by a 20 ms budget within a few of its
-// ~1.3 ms iterations.
+// oncoming solve takes ~1 ms of its 60 ms budget; an intersection re-solve
+// at T_adv 0.5 s (~45 ms of work, 2026-12-23) must be stopped by a 20 ms
+// budget within a few of its ~0.4 ms iterations (measured: 0.1-0.6 ms past
+// the budget, printed by the test).
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "firmware/planner_loop.hpp"
 #include "firmware/plant/kinematic_plant.hpp"
@@ -61,8 +64,13 @@ TEST(Deadline, LongSolveIsStoppedByItsBudgetAndCommandsKeepFlowing) {
       planner::scenario::intersection<double, 150>(planner::steps_before(0.5, 0.1)), cfg));
   for (int c = 0; c < 11; ++c) rig.loop().run_cycle();
   const hal::LoopCounters& k = rig.loop().counters();
+  std::printf(
+      "intersection, 20 ms budget: %u overruns in %u solves, solve max %u us, "
+      "command ticks at most %u us late\n",
+      unsigned(k.overruns), unsigned(k.solves), unsigned(k.solve_us_max),
+      unsigned(k.command_late_us_max));
   EXPECT_GE(k.overruns, 1u) << "the budget never bound: the test lost its point";
-  const std::uint32_t overshoot_bound_us = 15000;  // >10 iterations of this game
+  const std::uint32_t overshoot_bound_us = 15000;  // >30 iterations of this game
   EXPECT_LE(k.solve_us_max, cfg.solve_budget_us + overshoot_bound_us);
   // Ticks that fell inside a solve were served from its deadline polls.
   EXPECT_LE(k.command_late_us_max, overshoot_bound_us);
