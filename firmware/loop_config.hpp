@@ -39,7 +39,7 @@ struct LoopConfig {
   // nearest other road user (0: on the centre line). It must be inside the
   // ego's lane row (init refuses it otherwise).
   double safe_stop_decel_m_s2 = 3.0;
-  double safe_stop_jerk_m_s3 = 2.0;
+  double safe_stop_jerk_m_s3 = 10.0;
   double safe_stop_offset_m = 1.5;
 
   // Physical envelope of a believable measured state.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 #include "firmware/active_plan.hpp"
 #include "firmware/benign_clearance.hpp"
@@ -170,8 +171,8 @@ class PlannerLoop {
     last_separation_m_ = Scalar(0);
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
-    stopping_ = stop_side_chosen_ = false;
-    stop_steer_rad_ = stop_lateral_m_ = 0.0;
+    stopping_ = stop_side_chosen_ = commanded_ = false;
+    stop_steer_rad_ = stop_accel_m_s2_ = stop_lateral_m_ = 0.0;
   }
 
   // The actuators' limits: a plan asking for more is clipped and counted.
@@ -185,8 +186,9 @@ class PlannerLoop {
 
   const hal::Clock& stopwatch() const { return hal_->stopwatch ? *hal_->stopwatch : hal_->clock; }
 
+  // SAFE_STOP solves nothing, but still reads, checks and reports what
+  // it measures: the states frames, the separation and the rejects go on.
   CycleOutcome replan(hal::Micros t_c) {
-    if (modes_.mode() == hal::Mode::safe_stop) return CycleOutcome::no_plan;
     hal::VehicleStates in;
     typename P::State x0;
     Measured measured;
@@ -203,6 +205,8 @@ class PlannerLoop {
       return exhausted(t_c) ? CycleOutcome::plan_exhausted : CycleOutcome::no_plan;
     }
     update_separation(x0);
+    if (modes_.mode() == hal::Mode::safe_stop) return CycleOutcome::no_plan;
+    for (int s = 0; s < 6; ++s) last_ego_[s] = double(x0(s));
     spec_.x0 = x0;
     if (modes_.mode() == hal::Mode::init) return bootstrap(t_c);
 
@@ -222,7 +226,7 @@ class PlannerLoop {
     // after a measured state has pulled the game away from the plan they can
     // trap the next solve (issue 2's notes). An unusable warm solve makes the
     // next cycle start cold.
-    if (warm && cold_next_) {
+    if (cold_next_) {
       warm = false;
       ++counters_.cold_restarts;
     }
@@ -379,10 +383,14 @@ class PlannerLoop {
         hal_->states.read(in) && !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
     if (have_state)
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
+    // READY before its first plan: hold the steering angle and acceleration
+    // the car has, rather than command zeros it never asked for.
     hal::Command c;
     if (modes_.mode() != hal::Mode::safe_stop && plan_.valid) {
       typename P::State x_ref;
       if (reference_at(plan_, t, step_us_, x_ref)) {
+        if (!have_state)
+          for (int s = 0; s < 6; ++s) last_ego_[s] = double(x_ref(s));
         // Without a trusted measurement the plan's own state stands in: the
         // feedback term vanishes and the feed-forward is applied.
         const typename P::Control u =
@@ -398,18 +406,33 @@ class PlannerLoop {
       }
     }
     if (modes_.mode() == hal::Mode::safe_stop) {
-      if (!stopping_) stop_steer_rad_ = last_ego_[4];
+      const double dt_s = double(cfg_.command_period_us) * 1e-6;
+      // The stop takes over the steering angle measured (the knuckles
+      // report it directly) and the acceleration last commanded: a
+      // measured acceleration is a difference of speeds, too noisy to start
+      // a jerk-limited ramp from.
+      if (!stopping_) {
+        stop_steer_rad_ = last_ego_[4];
+        stop_accel_m_s2_ =
+            commanded_ ? last_command_.accel_m_s2 + last_command_.jerk_m_s3 * dt_s : last_ego_[5];
+      }
       stopping_ = true;
       if (!stop_side_chosen_ && have_state) {
         stop_lateral_m_ = stop_side(z);
         stop_side_chosen_ = true;
       }
-      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, stop_lateral_m_,
-                            cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
-      stop_steer_rad_ += c.steer_rate_rad_s * double(cfg_.command_period_us) * 1e-6;
+      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, stop_accel_m_s2_,
+                            stop_lateral_m_, cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
+      stop_steer_rad_ += c.steer_rate_rad_s * dt_s;
+      stop_accel_m_s2_ += c.jerk_m_s3 * dt_s;
+      // The estimate for the next tick, which a trusted measurement replaces.
+      dead_reckon(last_ego_, c.steer_rad, c.accel_m_s2, dt_s,
+                  double(std::get<0>(spec_.models).wheelbase_m));
     }
     c.stamp_us = t;
     hal_->actuator.write(c);
+    last_command_ = c;
+    commanded_ = true;
     return true;
   }
 
@@ -493,10 +516,11 @@ class PlannerLoop {
     if (!hal_->telemetry.publish(f)) ++counters_.telemetry_drops;
   }
 
-  // This cycle's solve when it produced a plan, else the one executed.
+  // This cycle's solve when it produced a plan, else the one executed;
+  // nothing in SAFE_STOP, which executes no plan.
   void publish_plan(hal::Micros t) {
     const bool fresh = staged_;
-    if (!fresh && !plan_.valid) return;
+    if (modes_.mode() == hal::Mode::safe_stop || (!fresh && !plan_.valid)) return;
     plan_frame_.seq = plan_seq_++;
     plan_frame_.time_us = t;
     plan_frame_.fresh = fresh;
@@ -537,9 +561,14 @@ class PlannerLoop {
   // Members, not locals: a plan frame is 2 KiB, too much for an MCU's stack.
   hal::TrajectoryFrame plan_frame_{};
   hal::StatesFrame states_frame_{};
+  // The ego's state as last trusted (a replan's x_0, a tick's measurement),
+  // the executed plan's where a tick has none, and dead-reckoned in SAFE_STOP.
   double last_ego_[6] = {0, 0, 0, 0, 0, 0};
+  hal::Command last_command_{};  // the last command written, if commanded_
+  bool commanded_ = false;
   bool stopping_ = false;        // SAFE_STOP's commands have begun
   double stop_steer_rad_ = 0.0;  // the steering angle SAFE_STOP commands now
+  double stop_accel_m_s2_ = 0.0;  // ... and the acceleration
   bool stop_side_chosen_ = false;
   double stop_lateral_m_ = 0.0;  // where across its lane SAFE_STOP stops (left +)
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);

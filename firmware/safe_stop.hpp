@@ -2,19 +2,26 @@
 // The minimal-risk manoeuvre: brake to a stop at no more than decel_max with
 // no more than jerk_max, then hold still, steering meanwhile toward a line
 // lateral_target_m from the lane's centre (positive: left of it).
+#include <algorithm>
+#include <cmath>
+
 #include "hal/actuator.hpp"
 #include "planner/control/lane_keeping.hpp"
 
 namespace vigil::firmware {
 
-// steer_rad is the steering angle this manoeuvre commands now: the last
-// command's angle moved on by its rate (the caller keeps it), the measured
-// angle on the first tick. Steering toward the lane from the measured angle
-// instead would re-anchor every command on a servo that lags it, and the
-// wheels would barely move (the SIL car left its lane by 2.6 m that way).
+// steer_rad and accel_m_s2 are the steering angle and acceleration this
+// manoeuvre commands now: the last command's moved on by its rates (the
+// caller keeps them), the measured ones on the first tick. Steering toward
+// the lane from the measured angle instead would re-anchor every command on
+// a servo that lags it, and the wheels would barely move (the SIL car left
+// its lane by 2.6 m that way). The command carries accel_m_s2, not the
+// braking it aims for: a low-level controller that tracks the command's
+// acceleration then brakes at the jerk limit, not in one step. x is the
+// ego's state as last measured, or as dead_reckon() carries it on.
 template <typename Lane>
 hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double steer_rad,
-                               double lateral_target_m, double decel_max_m_s2,
+                               double accel_m_s2, double lateral_target_m, double decel_max_m_s2,
                                double jerk_max_m_s3) {
   // x = (p_x, p_y, theta, v, phi, a)
   planner::control::LaneKeepingGains g;
@@ -24,9 +31,12 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   // ratio of the lateral loop near 0.7 at any speed (1.8 / (2 sqrt(0.4 L))).
   g.lateral_rad_per_m = 0.4;
   g.heading = 1.8;
+  // The braking ramps at the jerk limit and settles onto decel_max within
+  // about 0.1 s, not the keeper's 0.33 s: a stop is not a cruise.
+  g.accel = 10.0;
   planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
   e.lateral_m -= lateral_target_m;
-  const double v = x[3], a = x[5];
+  const double v = x[3], a = accel_m_s2;
   const planner::control::CarCommand steer =
       planner::control::keep_lane_car(e, v, steer_rad, a, v, g);
   // Brake at -decel until the speed left equals what is lost while the
@@ -41,14 +51,29 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
     jerk = jerk_max_m_s3;
   else
     jerk = planner::control::clampd(g.accel * (-decel_max_m_s2 - a), jerk_max_m_s3);
-  const double a_target = v > 0.0 ? -decel_max_m_s2 : 0.0;
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;
   c.jerk_m_s3 = jerk;
   c.steer_rad = steer_rad;
-  c.accel_m_s2 = a_target;
+  c.accel_m_s2 = accel_m_s2;
   c.safe_stop = true;
   return c;
+}
+
+// The ego's state one command period of dt_s on, under the steering angle
+// and acceleration commanded now (Euler on bicycle6): what the stop steers
+// and brakes by while no measurement is trusted, so that it neither brakes
+// forever on a frozen speed nor stops braking on a frozen one. The speed
+// ends at 0: brakes stop a car, they do not reverse it.
+inline void dead_reckon(double (&x)[6], double steer_rad, double accel_m_s2, double dt_s,
+                        double wheelbase_m) {
+  const double v = x[3];
+  x[0] += v * std::sin(x[2]) * dt_s;
+  x[1] += v * std::cos(x[2]) * dt_s;
+  x[2] += v / wheelbase_m * std::tan(steer_rad) * dt_s;
+  x[3] = std::max(0.0, v + accel_m_s2 * dt_s);
+  x[4] = steer_rad;
+  x[5] = accel_m_s2;
 }
 
 // Where the manoeuvre stops across its lane: offset_m from the centre line,

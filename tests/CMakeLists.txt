@@ -24,13 +24,20 @@ include(GoogleTest)
 # vigil_test(NAME src...): one GoogleTest executable, its cases registered
 # with ctest one by one. Labels: "unit" (fast, also run under sanitizers)
 # or "solver" (whole solves).
+# vigil_test(name label [SERIAL] sources...): SERIAL runs each of its tests
+# alone (RUN_SERIAL), for those that time themselves on the real clock.
 function(vigil_test name label)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   # vigil::prebuilt: the kernels of the units that include planner/prebuilt/kernels.hpp.
   target_link_libraries(${name} PRIVATE vigil_planner vigil::prebuilt vigil_warnings GTest::gtest
                                         GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(T_SERIAL)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Counting allocation hooks for the "no heap" tests (an object library, so

@@ -6,6 +6,9 @@ endfunction()
 
 vigil_firmware_test(vigil-test-loop-modes loop_modes_test.cpp)
 
+# SAFE_STOP in the loop: braking with bad sensors, what it keeps reporting.
+vigil_firmware_test(vigil-test-loop-safe-stop loop_safe_stop_test.cpp)
+
 # The executed plan's copy and what it gives back to a warm start.
 vigil_firmware_test(vigil-test-active-plan active_plan_test.cpp)
 

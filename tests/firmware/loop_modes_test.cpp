@@ -98,7 +98,7 @@ TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesAwayFromTheOtherCar) {
   rig.states.fault = Fault::none;  // SAFE_STOP is latched
   const double v0 = rig.plant.state()(3);
   const auto solves = rig.loop().counters().solves;
-  rig.cycles(30);  // 3 s: from ~3 m/s at <= 3 m/s^2 with a 2 m/s^3 jerk limit
+  rig.cycles(30);  // 3 s: from ~3 m/s at <= 3 m/s^2 with a 10 m/s^3 jerk limit
   EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
   EXPECT_EQ(rig.loop().counters().solves, solves) << "SAFE_STOP does not plan";
   EXPECT_FALSE(rig.telemetry.status.newest().solved);
@@ -111,8 +111,9 @@ TEST(PlannerLoop, BoundedFallbacksThenSafeStopBrakesAwayFromTheOtherCar) {
   EXPECT_GE(x(5), -cfg.safe_stop_decel_m_s2 - 1e-6);
   // The oncoming car is in the lane to the left (x = -1.5): the stop ends
   // right of the centre line (x = 1.5), inside the lane bound of 2.5 m. From
-  // 3 m/s the car stops within about 4 m, in which it moves 0.49 m across.
-  EXPECT_GT(x(0), 1.5 + 0.3) << "did not pull away from the other car";
+  // 3 m/s at the 10 m/s^3 jerk limit the car stops within about 2 m, in
+  // which it moves 0.11 m across (0.49 m in 4 m at the former 2 m/s^3).
+  EXPECT_GT(x(0), 1.5 + 0.05) << "did not pull away from the other car";
   EXPECT_LT(x(0), 1.5 + cfg.safe_stop_offset_m) << "past its stopping line";
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // The planner loop on the fake HAL against the kinematic plant (lockstep on
 // command stamps), with a sensor stage that can corrupt what the loop reads.
+#include <algorithm>
+#include <cmath>
+
 #include "firmware/planner_loop.hpp"
 #include "firmware/plant/kinematic_plant.hpp"
 #include "hal/fake/fake_clock.hpp"
@@ -70,15 +73,22 @@ class TeeActuator final : public hal::ActuatorSink {
  public:
   explicit TeeActuator(hal::ActuatorSink& inner) : inner_(inner) {}
   void write(const hal::Command& c) override {
-    last = c;
-    ++count;
     if (c.safe_stop) ++safe_stop_count;
     if (std::fabs(c.jerk_m_s3) > max_abs_jerk) max_abs_jerk = std::fabs(c.jerk_m_s3);
+    if (c.safe_stop && last.safe_stop)
+      max_stop_accel_step =
+          std::max(max_stop_accel_step, std::fabs(c.accel_m_s2 - last.accel_m_s2));
+    if (c.safe_stop) min_stop_accel = std::min(min_stop_accel, c.accel_m_s2);
+    last = c;
+    ++count;
     inner_.write(c);
   }
   hal::Command last{};
   unsigned count = 0, safe_stop_count = 0;
   double max_abs_jerk = 0;
+  // Between consecutive SAFE_STOP commands, and their lowest acceleration
+  // (m/s^2): what a controller tracking accel_m_s2 would brake with.
+  double max_stop_accel_step = 0, min_stop_accel = 0;
 
  private:
   hal::ActuatorSink& inner_;

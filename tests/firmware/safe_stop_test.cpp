@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "planner/costs/polyline.hpp"
 
 namespace vigil::firmware {
@@ -23,28 +26,81 @@ planner::Polyline<double> northbound() {
 // for -2.4, saturated at -1, around an angle the servo has not reached.
 TEST(SafeStop, SteersFromTheAngleItCommandsNotTheMeasuredOne) {
   const double x[6] = {0.25, 0.0, 0.0, 3.0, 0.5, 0.0};
-  const hal::Command c = safe_stop_command(northbound(), x, 0.0, 0.0, 3.0, 2.0);
+  const hal::Command c = safe_stop_command(northbound(), x, 0.0, 0.0, 0.0, 3.0, 2.0);
   EXPECT_EQ(c.steer_rad, 0.0);
   EXPECT_NEAR(c.steer_rate_rad_s, -0.4, 1e-12);
   EXPECT_TRUE(c.safe_stop);
-  EXPECT_EQ(c.accel_m_s2, -3.0);
+}
+
+// The command carries the acceleration the manoeuvre has reached, and its
+// jerk moves it toward the braking it aims for: from 0 m/s^2 the first
+// command says 0 and -2 m/s^3, not -3 m/s^2 at once. The measured
+// acceleration (x[5], 1 m/s^2 here) does not re-anchor it.
+TEST(SafeStop, BrakesAtTheJerkLimitFromTheAccelerationItCommands) {
+  const double x[6] = {0.0, 0.0, 0.0, 3.0, 0.0, 1.0};
+  const hal::Command c = safe_stop_command(northbound(), x, 0.0, 0.0, 0.0, 3.0, 2.0);
+  EXPECT_EQ(c.accel_m_s2, 0.0);
+  EXPECT_EQ(c.jerk_m_s3, -2.0);
+  const hal::Command braking = safe_stop_command(northbound(), x, 0.0, -3.0, 0.0, 3.0, 2.0);
+  EXPECT_EQ(braking.accel_m_s2, -3.0);
+  EXPECT_EQ(braking.jerk_m_s3, 0.0);
 }
 
 TEST(SafeStop, StoppedHoldsStill) {
   const double x[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const hal::Command c = safe_stop_command(northbound(), x, 0.0, 0.0, 3.0, 2.0);
+  const hal::Command c = safe_stop_command(northbound(), x, 0.0, 0.0, 0.0, 3.0, 2.0);
   EXPECT_EQ(c.accel_m_s2, 0.0);
   EXPECT_EQ(c.jerk_m_s3, 0.0);
   EXPECT_EQ(c.steer_rate_rad_s, 0.0);
+}
+
+// Commands fed back through dead_reckon, as the loop does without a trusted
+// measurement. From 8 m/s: 1.5 s of ramp at 2 m/s^3 to -3 m/s^2 (2.25 m/s
+// lost), braking, and 1.5 s of release (2.25 m/s): at rest after about
+// 4.2 s. The estimate neither reverses nor keeps braking once stopped.
+TEST(SafeStop, DeadReckonedStopEndsAtRestWithoutReversing) {
+  double x[6] = {0.0, 0.0, 0.0, 8.0, 0.0, 0.0};
+  double steer = 0.0, accel = 0.0, min_accel = 0.0;
+  const double dt_s = 0.01;
+  for (int k = 0; k < 600; ++k) {
+    const hal::Command c = safe_stop_command(northbound(), x, steer, accel, 0.0, 3.0, 2.0);
+    EXPECT_LE(std::fabs(c.jerk_m_s3), 2.0);
+    dead_reckon(x, c.steer_rad, c.accel_m_s2, dt_s, 4.0);
+    steer += c.steer_rate_rad_s * dt_s;
+    accel += c.jerk_m_s3 * dt_s;
+    min_accel = std::min(min_accel, accel);
+    EXPECT_GE(x[3], 0.0);
+    if (k == 450) {
+      EXPECT_LT(x[3], 1e-3) << "still moving after 4.5 s";
+    }
+  }
+  EXPECT_GE(min_accel, -3.0 - 1e-9);
+  EXPECT_LT(min_accel, -2.99) << "never braked at its limit";
+  // At rest the command dithers by a tick of jerk (2 m/s^3 x 10 ms) about 0.
+  EXPECT_NEAR(accel, 0.0, 0.05) << "stopped, still braking";
+  EXPECT_NEAR(x[0], 0.0, 1e-9) << "drifted across its lane";
+}
+
+TEST(SafeStop, DeadReckoningFollowsTheBicycle) {
+  double x[6] = {0.0, 0.0, 0.0, 2.0, 0.0, 0.0};
+  dead_reckon(x, 0.1, -1.0, 0.1, 4.0);
+  EXPECT_DOUBLE_EQ(x[1], 0.2);
+  EXPECT_DOUBLE_EQ(x[2], 2.0 / 4.0 * std::tan(0.1) * 0.1);
+  EXPECT_DOUBLE_EQ(x[3], 1.9);
+  EXPECT_EQ(x[4], 0.1);
+  EXPECT_EQ(x[5], -1.0);
+  x[3] = 0.05;
+  dead_reckon(x, 0.1, -1.0, 0.1, 4.0);
+  EXPECT_EQ(x[3], 0.0) << "brakes do not reverse a car";
 }
 
 // On the centre line, told to stop 0.25 m right of it: the keeper sees the
 // car 0.25 m left of its line and steers right, 4 /s x 0.4 x 0.25 = 0.4 rad/s.
 TEST(SafeStop, SteersTowardTheLineItIsGiven) {
   const double x[6] = {0.0, 0.0, 0.0, 3.0, 0.0, 0.0};
-  EXPECT_NEAR(safe_stop_command(northbound(), x, 0.0, -0.25, 3.0, 2.0).steer_rate_rad_s, 0.4,
+  EXPECT_NEAR(safe_stop_command(northbound(), x, 0.0, 0.0, -0.25, 3.0, 2.0).steer_rate_rad_s, 0.4,
               1e-12);
-  EXPECT_NEAR(safe_stop_command(northbound(), x, 0.0, 0.25, 3.0, 2.0).steer_rate_rad_s, -0.4,
+  EXPECT_NEAR(safe_stop_command(northbound(), x, 0.0, 0.0, 0.25, 3.0, 2.0).steer_rate_rad_s, -0.4,
               1e-12);
 }
 

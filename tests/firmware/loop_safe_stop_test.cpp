@@ -1,0 +1,95 @@
+// SAFE_STOP in the loop, on the fake HAL against the kinematic plant: it
+// brakes at its jerk limit whatever the sensors say, and keeps reporting
+// what it measures.
+#include <gtest/gtest.h>
+
+#include "loop_rig.hpp"
+
+namespace vigil::test {
+namespace {
+
+using hal::Mode;
+using Rig = LoopRig<>;
+
+OncomingSpec benign() { return planner::scenario::oncoming<double, 150>(0); }
+
+// Brakes to rest at <= decel with <= jerk, in the commands it writes (the
+// acceleration they carry as well as their jerk) and in the plant.
+void expect_stopped(const Rig& rig, const firmware::LoopConfig& cfg, const char* what) {
+  SCOPED_TRACE(what);
+  const double tick_s = double(cfg.command_period_us) * 1e-6;
+  EXPECT_LE(rig.actuator.max_abs_jerk, cfg.safe_stop_jerk_m_s3 + 1e-12);
+  EXPECT_LE(rig.actuator.max_stop_accel_step, cfg.safe_stop_jerk_m_s3 * tick_s + 1e-9)
+      << "the commanded acceleration jumped";
+  EXPECT_GE(rig.actuator.min_stop_accel, -cfg.safe_stop_decel_m_s2 - 1e-9);
+  EXPECT_LT(rig.actuator.min_stop_accel, -1.0) << "never braked";
+  const auto& x = rig.plant.state();
+  EXPECT_LT(x(3), 0.05) << "not stopped";
+  EXPECT_GT(x(3), -0.05) << "reversing";
+  EXPECT_GE(x(5), -cfg.safe_stop_decel_m_s2 - 1e-6);
+  EXPECT_LT(std::fabs(x(5)), 0.1) << "still braking at rest";
+}
+
+// The NaN that caused the stop stays: the stop runs on its own dead
+// reckoning from the last trusted state (before: a frozen speed and
+// acceleration, braking on at -2 m/s^3 until the car reversed at 34 m/s).
+TEST(SafeStop, BrakesToRestWhileTheSensorsStayBad) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  ASSERT_EQ(rig.loop().mode(), Mode::active);
+  rig.states.fault = Fault::nan_ego;
+  rig.cycles(cfg.max_fallback_cycles + 1);
+  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  EXPECT_GT(rig.plant.state()(3), 2.5);
+  rig.cycles(40);
+  expect_stopped(rig, cfg, "NaN ego throughout");
+}
+
+// READY never got a plan (stale input from its first cycle): the stop
+// starts from INIT's measured state (before: from zeros, read as "stopped",
+// so it held a car rolling at 3.1 m/s).
+TEST(SafeStop, FromReadyWithoutATrustedStateSinceInit) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(1);
+  ASSERT_EQ(rig.loop().mode(), Mode::ready);
+  rig.states.fault = Fault::stale;
+  rig.cycles(cfg.max_fallback_cycles + 1);
+  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  rig.cycles(40);
+  expect_stopped(rig, cfg, "stale since READY");
+}
+
+// With good sensors the stop keeps publishing states and the separation it
+// measures, and stops publishing the plan it abandoned.
+TEST(SafeStop, KeepsReportingWhatItMeasures) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(3);
+  rig.states.fault = Fault::nan_ego;
+  rig.cycles(cfg.max_fallback_cycles + 1);
+  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  rig.states.fault = Fault::none;
+  const unsigned states = rig.telemetry.states, plans = rig.telemetry.plans;
+  const auto rejected = rig.loop().counters().rejected_inputs;
+  const double separation = rig.telemetry.status.newest().min_separation_m;
+  rig.cycles(10);
+  EXPECT_EQ(rig.telemetry.states, states + 10);
+  EXPECT_EQ(rig.telemetry.plans, plans) << "an abandoned plan published as executed";
+  EXPECT_EQ(rig.loop().counters().rejected_inputs, rejected);
+  const auto& x = rig.plant.state();
+  const double now_m = std::hypot(double(x(0) - x(6)), double(x(1) - x(7)));
+  EXPECT_NE(rig.telemetry.status.newest().min_separation_m, separation);
+  EXPECT_NEAR(rig.telemetry.status.newest().min_separation_m, now_m, 0.5);
+  rig.states.fault = Fault::stale;
+  rig.cycles(2);
+  EXPECT_EQ(rig.loop().counters().rejected_inputs, rejected + 2) << "rejects in SAFE_STOP";
+  EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
+}  // namespace
+}  // namespace vigil::test
