@@ -397,6 +397,59 @@ Scenario read(const json& root) {
   return s;
 }
 
+// JSON allows a key twice in one object and nlohmann keeps the last, so an
+// edit that adds a key already further up would silently lose to it (or
+// win, depending on where it went). The parser's callback sees every key as
+// it is read; this keeps, per open object or array, the keys seen so far and
+// where it is, so that the message names the object's path.
+class DuplicateKeys {
+ public:
+  bool see(json::parse_event_t event, const json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        open_.push_back({event == E::array_start, 0, {}, {}});
+        break;
+      case E::key: {
+        Open& o = open_.back();
+        o.key = parsed.get<std::string>();
+        if (!o.keys.insert(o.key).second)
+          fail(path_of_top(), "field \"" + o.key + "\" appears twice (JSON would keep the last)");
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        open_.pop_back();
+        element_done();
+        break;
+      case E::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    bool array;
+    std::size_t done;  // array: elements read so far, the index of the one being read
+    std::string key;   // object: the key being read
+    std::set<std::string> keys;
+  };
+  void element_done() {
+    if (!open_.empty() && open_.back().array) ++open_.back().done;
+  }
+  // The path of the innermost open object, as the reader spells paths.
+  std::string path_of_top() const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+      path = open_[i].array ? item(path, open_[i].done) : child(path, open_[i].key.c_str());
+    return path;
+  }
+  std::vector<Open> open_;
+};
+
 // Short arrays and flat objects on one line, everything else one key per line.
 bool flat(const json& v) {
   if (v.is_primitive()) return true;
@@ -451,7 +504,13 @@ const char* scenario_games() { return "oncoming, intersection"; }
 std::string parse_scenario(const std::string& content, Scenario& out) {
   json root;
   try {
-    root = json::parse(content);
+    // The parser copies its callback: the state stays here, held by reference.
+    DuplicateKeys keys;
+    root = json::parse(content, [&keys](int /*depth*/, json::parse_event_t event, json& parsed) {
+      return keys.see(event, parsed);
+    });
+  } catch (const Bad& b) {
+    return b.message;
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const std::size_t tag = what.find("] ");

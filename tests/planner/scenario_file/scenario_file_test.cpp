@@ -369,6 +369,39 @@ TEST(ScenarioFile, FileNotFoundAndNotJson) {
   EXPECT_EQ(error_of(doc), "format: expected \"vigil.scenario/1\", got \"vigil.solution/1\"");
 }
 
+// The dump's text with `from` (which must occur) replaced by `to`: a
+// json object cannot hold a key twice, so duplicates are edits of the text.
+std::string edited_text(const char* game, const std::string& from, const std::string& to) {
+  std::string text = dump_text(game);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(ScenarioFile, AKeyGivenTwiceInOneObjectIsNamedWithItsPath) {
+  Scenario s;
+  EXPECT_EQ(
+      tools::parse_scenario(
+          edited_text("oncoming", "\"t_adv_s\": 2.5,", "\"t_adv_s\": 2.5, \"t_adv_s\": 1.0,"), s),
+      "(top level): field \"t_adv_s\" appears twice (JSON would keep the last)");
+  // Nested: the second player's second term, past arrays and objects before it.
+  EXPECT_EQ(tools::parse_scenario(edited_text("oncoming", "\"weight\": 5.0, \"ref\": 3.0}",
+                                              "\"weight\": 5.0, \"ref\": 3.0, \"ref\": 4.0}"),
+                                  s),
+            "players[1].terms[1]: field \"ref\" appears twice (JSON would keep the last)");
+  std::string text = dump_text("intersection");
+  const std::string term = "{\"kind\": \"lane_centre\", \"weight\": 25.0}";
+  const std::size_t last = text.rfind(term);
+  ASSERT_NE(last, std::string::npos);
+  text.replace(last, term.size(),
+               "{\"kind\": \"lane_centre\", \"kind\": \"speed\", \"weight\": 25.0}");
+  EXPECT_EQ(tools::parse_scenario(text, s),
+            "players[2].terms[0]: field \"kind\" appears twice (JSON would keep the last)");
+  // The same key in different objects is no duplicate.
+  EXPECT_EQ(tools::parse_scenario(dump_text("intersection"), s), "");
+}
+
 TEST(ScenarioFile, NamesMustBeUniqueMuJoCoNames) {
   json doc = dump_json("oncoming");
   doc["players"][0]["name"] = "my car";
