@@ -289,7 +289,7 @@ void read_list(const Fields& f, const json& v, const char* key, const char* one,
 }
 
 PlayerScenario read_player(const json& v, const std::string& path, const Shape& sh, int i,
-                           int& terms_so_far, int& rows_so_far) {
+                           double control_regularisation, int& terms_so_far, int& rows_so_far) {
   const Fields f(
       v, path,
       {"name", "model", "wheelbase_m", "x0", "input_weights", "lane", "terms", "constraints"});
@@ -312,6 +312,14 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
                  "state", false);
   p.input_weights = numbers(f.required("input_weights"), f.at("input_weights"),
                             std::size_t(m.controls), m.control_layout, m.name, "control", true);
+  // validate()'s rule: a player's best response needs R_ii + regularisation
+  // positive definite, so a zero weight needs control_regularisation > 0.
+  for (std::size_t a = 0; a < p.input_weights.size(); ++a)
+    if (!(p.input_weights[a] + control_regularisation > 0.0))
+      fail(item(f.at("input_weights"), a),
+           "must be > 0 while control_regularisation is 0 (R_ii + control_regularisation must be "
+           "positive for the player's best response to exist), got " +
+               number_text(p.input_weights[a]));
 
   const std::string lane_path = f.at("lane");
   const Fields lane(f.required("lane"), lane_path, {"points_m", "half_width_m"});
@@ -390,7 +398,8 @@ Scenario read(const json& root) {
   int terms = 0, rows = 0;
   std::set<std::string> names;
   for (std::size_t i = 0; i < players.size(); ++i) {
-    s.players.push_back(read_player(players[i], item("players", i), *sh, int(i), terms, rows));
+    s.players.push_back(read_player(players[i], item("players", i), *sh, int(i),
+                                    s.control_regularisation, terms, rows));
     if (!names.insert(s.players.back().name).second)
       fail(item("players", i) + ".name", "\"" + s.players.back().name + "\" is used twice");
   }

@@ -217,6 +217,27 @@ TEST(ScenarioFile, NegativeWeights) {
   EXPECT_EQ(error_of(doc), "players[0].input_weights[1]: must be >= 0, got -0.5");
 }
 
+// validate() needs R_ii + control_regularisation > 0 entry by entry; the
+// loader names the entry instead of the planner's generic bad_parameter.
+TEST(ScenarioFile, AZeroInputWeightNeedsControlRegularisation) {
+  json doc = dump_json("oncoming");  // control_regularisation 0
+  doc["players"][1]["input_weights"] = {50.0, 0.0};
+  EXPECT_EQ(error_of(doc),
+            "players[1].input_weights[1]: must be > 0 while control_regularisation is 0 (R_ii + "
+            "control_regularisation must be positive for the player's best response to exist), "
+            "got 0");
+  doc["control_regularisation"] = 1e-3;
+  Scenario s;
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::OncomingSpec<double, 150> g;
+  EXPECT_EQ(tools::to_game_spec(s, 0.0, g), "");
+  doc = dump_json("intersection");  // control_regularisation 5
+  doc["players"][2]["input_weights"] = {0.0, 0.0};
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::IntersectionSpec<double, 150> h;
+  EXPECT_EQ(tools::to_game_spec(s, 0.0, h), "");
+}
+
 TEST(ScenarioFile, IndicesOutOfRange) {
   json doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["other"] = 2;
