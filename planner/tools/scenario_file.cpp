@@ -237,6 +237,9 @@ planner::CostTerm<double> read_term(const json& v, const std::string& path, cons
   t.weight = at_least(f.required("weight"), f.at("weight"), 0.0, false);
   if (t.kind == TermKind::lane_centre || t.kind == TermKind::adversarial)
     forbid(f, "ref", kind + " terms have no ref");
+  else if (t.kind == TermKind::proximity)
+    // d_prox m: the term acts only closer than it, so ref <= 0 would never act.
+    t.ref = at_least(f.required("ref"), f.at("ref"), 0.0, true);
   else
     t.ref = number(f.required("ref"), f.at("ref"));
   return t;

@@ -238,6 +238,24 @@ TEST(ScenarioFile, AZeroInputWeightNeedsControlRegularisation) {
   EXPECT_EQ(tools::to_game_spec(s, 0.0, h), "");
 }
 
+// A proximity term acts only closer than d_prox: ref <= 0 would make it
+// silently inert.
+TEST(ScenarioFile, AProximityTermsDistanceMustBePositive) {
+  json doc = dump_json("oncoming");
+  json& term = doc["players"][1]["terms"][3];
+  ASSERT_EQ(term["kind"], "proximity");
+  term["ref"] = -5.0;
+  EXPECT_EQ(error_of(doc), "players[1].terms[3].ref: must be > 0, got -5");
+  term["ref"] = 0.0;
+  EXPECT_EQ(error_of(doc), "players[1].terms[3].ref: must be > 0, got 0");
+  term["ref"] = 0.5;
+  EXPECT_EQ(error_of(doc), "");
+  // Other refs keep their sign: a speed or heading reference may be negative.
+  doc = dump_json("oncoming");
+  doc["players"][1]["terms"][1]["ref"] = -1.0;
+  EXPECT_EQ(error_of(doc), "");
+}
+
 TEST(ScenarioFile, IndicesOutOfRange) {
   json doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["other"] = 2;
