@@ -264,6 +264,13 @@ planner::ConstraintRow<double> read_row(const json& v, const std::string& path, 
   const bool magnitude = r.kind != RowKind::speed_min && r.kind != RowKind::speed_max;
   r.bound = magnitude ? at_least(f.required("bound"), f.at("bound"), 0.0, false)
                       : number(f.required("bound"), f.at("bound"));
+  // The bicycle's yaw rate is v tan(phi) / L: a bound at or past pi/2 would
+  // let the solver turn the wheels through the singularity that the steering
+  // limit of scenarios.md exists to keep it from.
+  constexpr double kHalfPi = 1.5707963267948966;
+  if ((r.kind == RowKind::steer_min || r.kind == RowKind::steer_max) && !(r.bound < kHalfPi))
+    fail(f.at("bound"), "a steering bound must be < pi/2 rad (" + number_text(kHalfPi) +
+                            ", where tan(phi) is singular), got " + number_text(r.bound));
   return r;
 }
 

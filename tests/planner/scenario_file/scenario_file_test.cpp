@@ -256,6 +256,26 @@ TEST(ScenarioFile, AProximityTermsDistanceMustBePositive) {
   EXPECT_EQ(error_of(doc), "");
 }
 
+TEST(ScenarioFile, SteeringBoundsStayShortOfTheTangentsSingularity) {
+  for (int row : {4, 5}) {  // the ego's steer_min, steer_max
+    json doc = dump_json("oncoming");
+    json& bound = doc["players"][0]["constraints"][std::size_t(row)]["bound"];
+    bound = 2.0;
+    const std::string path = "players[0].constraints[" + std::to_string(row) + "].bound";
+    EXPECT_EQ(error_of(doc),
+              path +
+                  ": a steering bound must be < pi/2 rad (1.57079632679, where tan(phi) is "
+                  "singular), got 2");
+    bound = 1.5707963267948966;
+    EXPECT_EQ(error_of(doc),
+              path +
+                  ": a steering bound must be < pi/2 rad (1.57079632679, where tan(phi) is "
+                  "singular), got 1.57079632679");
+    bound = 1.5;
+    EXPECT_EQ(error_of(doc), "");
+  }
+}
+
 TEST(ScenarioFile, IndicesOutOfRange) {
   json doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["other"] = 2;
