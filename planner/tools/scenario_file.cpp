@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -298,6 +299,34 @@ void read_list(const Fields& f, const json& v, const char* key, const char* one,
   }
 }
 
+// The planner's lane terms measure only the distance to the centre line, so
+// a lane listed against the direction of travel solves like the right one;
+// but SIL's progress, its agents' lane keeping and the bends all follow the
+// points' order, and would run backwards. The direction is taken where the
+// planner's nearest_point puts the player (the earlier segment at a vertex).
+void check_lane_direction(const PlayerScenario& p, const std::string& pts_path,
+                          const std::string& x0_path) {
+  planner::Polyline<double> lane;
+  lane.count = int(p.lane_points_m.size());
+  for (int k = 0; k < lane.count; ++k)
+    lane.points[std::size_t(k)] << p.lane_points_m[std::size_t(k)][0],
+        p.lane_points_m[std::size_t(k)][1];
+  const auto near = planner::nearest_point(lane, Eigen::Vector2d(p.x0[0], p.x0[1]));
+  // The normal is the segment's direction turned left: turn it back.
+  const double along_x = near.normal(1), along_y = -near.normal(0);
+  const double theta = p.x0[2];  // from +y: the heading is (sin theta, cos theta)
+  const double cos_angle = along_x * std::sin(theta) + along_y * std::cos(theta);
+  // A little slack so that a heading at exactly 90 degrees is not a draw of rounding.
+  if (cos_angle < -1e-9) {
+    const double deg = std::acos(std::max(-1.0, cos_angle)) * 180.0 / 3.141592653589793;
+    fail(pts_path, "the lane runs against the player's initial heading: at the point nearest " +
+                       x0_path + " (" + number_text(p.x0[0]) + ", " + number_text(p.x0[1]) +
+                       ") it points " + number_text(std::round(deg)) + " degrees away from " +
+                       x0_path + "[2] = " + number_text(theta) +
+                       " rad (from +y); list the points in the direction of travel");
+  }
+}
+
 PlayerScenario read_player(const json& v, const std::string& path, const Shape& sh, int i,
                            double control_regularisation, int& terms_so_far, int& rows_so_far) {
   const Fields f(
@@ -353,6 +382,7 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
     p.lane_points_m.push_back(q);
   }
   p.lane_half_width_m = at_least(lane.required("half_width_m"), lane.at("half_width_m"), 0.0, true);
+  check_lane_direction(p, pts_path, f.at("x0"));
 
   read_list(
       f, v, "terms", "cost term", sh.max_terms, terms_so_far, sh,

@@ -336,6 +336,45 @@ TEST(ScenarioFile, BadLanes) {
   EXPECT_EQ(error_of(doc), "players[0].lane.half_width_m: must be > 0, got 0");
 }
 
+// The planner solves a reversed lane like the right one (it sees only the
+// distance to it); SIL's progress and lane keeping would run backwards.
+TEST(ScenarioFile, ALaneAgainstThePlayersHeadingIsRejected) {
+  json doc = dump_json("oncoming");
+  doc["players"][0]["lane"]["points_m"] = {{1.5, 1000.0}, {1.5, -1000.0}};
+  EXPECT_EQ(error_of(doc),
+            "players[0].lane.points_m: the lane runs against the player's initial heading: at the "
+            "point nearest players[0].x0 (1.5, -15) it points 180 degrees away from "
+            "players[0].x0[2] = 0 rad (from +y); list the points in the direction of travel");
+  doc = dump_json("oncoming");  // the oncoming car heads south (theta = pi)
+  doc["players"][1]["lane"]["points_m"] = {{-1.5, -1000.0}, {-1.5, 1000.0}};
+  EXPECT_NE(error_of(doc).find("players[1].lane.points_m: the lane runs against"),
+            std::string::npos);
+  doc = dump_json("intersection");  // the pedestrian walks east (theta = pi/2)
+  doc["players"][2]["lane"]["points_m"] = {{1000.0, 16.0}, {-1000.0, 16.0}};
+  EXPECT_NE(error_of(doc).find("players[2].lane.points_m: the lane runs against"),
+            std::string::npos);
+  // Across the lane is not against it; a little more than 90 degrees is.
+  doc = dump_json("oncoming");
+  doc["players"][0]["x0"][2] = 1.5707963267948966;
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][0]["x0"][2] = -1.5707963267948966;
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][0]["x0"][2] = 1.5707963267948966 + 0.1;
+  EXPECT_NE(error_of(doc).find("it points 96 degrees away from players[0].x0[2] = 1.67079632679"),
+            std::string::npos)
+      << error_of(doc);
+  // The direction counts where the player is, not at the lane's start: this
+  // lane starts northward, far from the oncoming car, which it meets heading
+  // south.
+  doc = dump_json("oncoming");
+  doc["players"][1]["lane"]["points_m"] = {{0.0, 50.0}, {-1.5, 100.0}, {-1.5, -1000.0}};
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][1]["x0"][0] = 1.0;  // now nearest the northward start (1.6 m from it)
+  doc["players"][1]["x0"][1] = 70.0;
+  EXPECT_NE(error_of(doc).find("players[1].lane.points_m: the lane runs against"),
+            std::string::npos);
+}
+
 TEST(ScenarioFile, WrongStateLength) {
   json doc = dump_json("intersection");
   doc["players"][2]["x0"] = {-11.0, 16.0, 1.57, 2.1, 0.0, 0.0};
