@@ -390,6 +390,17 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
   read_list(
       f, v, "constraints", "constraint", sh.max_rows, rows_so_far, sh,
       [&](const json& r, const std::string& at) { p.rows.push_back(read_row(r, at, sh, i)); });
+  // One lane width, not two: the planner's lane row enforces its own bound,
+  // while SIL's lane departures, the solution file and the plots use the
+  // lane's half_width_m. Were they allowed to differ, a run would be judged
+  // against a lane other than the one it was planned in.
+  for (std::size_t k = 0; k < p.rows.size(); ++k)
+    if (p.rows[k].kind == planner::RowKind::lane && p.rows[k].bound != p.lane_half_width_m)
+      fail(item(f.at("constraints"), k) + ".bound",
+           "a lane row's bound (d_lane " + number_text(p.rows[k].bound) + " m) must equal " +
+               lane.at("half_width_m") + " (" + number_text(p.lane_half_width_m) +
+               " m): the planner enforces the row's bound, SIL's lane departures, the solution "
+               "file and the plots use the lane's half width");
   return p;
 }
 

@@ -375,6 +375,36 @@ TEST(ScenarioFile, ALaneAgainstThePlayersHeadingIsRejected) {
             std::string::npos);
 }
 
+// The planner enforces the lane row's bound; SIL and the plots judge the run
+// by the lane's half_width_m. The two must be one number.
+TEST(ScenarioFile, ALaneRowsBoundIsTheLanesHalfWidth) {
+  json doc = dump_json("oncoming");
+  ASSERT_EQ(doc["players"][0]["constraints"][1]["kind"], "lane");
+  doc["players"][0]["lane"]["half_width_m"] = 0.05;
+  EXPECT_EQ(error_of(doc),
+            "players[0].constraints[1].bound: a lane row's bound (d_lane 2.5 m) must equal "
+            "players[0].lane.half_width_m (0.05 m): the planner enforces the row's bound, SIL's "
+            "lane departures, the solution file and the plots use the lane's half width");
+  doc = dump_json("intersection");
+  doc["players"][2]["constraints"][0]["bound"] = 3.0;
+  EXPECT_NE(error_of(doc).find("players[2].constraints[0].bound: a lane row's bound (d_lane 3 m) "
+                               "must equal players[2].lane.half_width_m (2.5 m)"),
+            std::string::npos)
+      << error_of(doc);
+  // Both changed together: the game's lane is 3 m wide for all.
+  doc["players"][2]["lane"]["half_width_m"] = 3.0;
+  Scenario s;
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::IntersectionSpec<double, 150> g;
+  ASSERT_EQ(tools::to_game_spec(s, 0.0, g), "");
+  EXPECT_EQ(g.lanes[2].half_width_m, 3.0);
+  // Without a lane row the half width only describes the lane.
+  doc = dump_json("oncoming");
+  doc["players"][1]["constraints"].erase(0);
+  doc["players"][1]["lane"]["half_width_m"] = 1.75;
+  EXPECT_EQ(error_of(doc), "");
+}
+
 TEST(ScenarioFile, WrongStateLength) {
   json doc = dump_json("intersection");
   doc["players"][2]["x0"] = {-11.0, 16.0, 1.57, 2.1, 0.0, 0.0};

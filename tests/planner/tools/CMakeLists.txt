@@ -73,6 +73,7 @@ scenario_rejects(misspelt-field "scenario file .*: players\\[1\\]\\.terms\\[0\\]
 scenario_rejects(negative-weight "players\\[1\\]\\.terms\\[1\\]\\.weight: must be >= 0, got -5" "players.1.terms.1.weight=-5")
 scenario_rejects(game-mismatch "players: the intersection game has 3 players" "game=\"intersection\"")
 scenario_rejects(reversed-lane "players\\[0\\]\\.lane\\.points_m: the lane runs against the player.s initial heading" "players.0.lane.points_m=[[1.5,1000.0],[1.5,-1000.0]]")
+scenario_rejects(lane-row-not-the-half-width "players\\[0\\]\\.constraints\\[1\\]\\.bound: a lane row.s bound \\(d_lane 2\\.5 m\\) must equal players\\[0\\]\\.lane\\.half_width_m \\(0\\.05 m\\)" "players.0.lane.half_width_m=0.05")
 scenario_rejects(t-adv-beyond-horizon "rejected the game \\(bad_window\\)" "t_adv_s=16")
 vigil_solve_rejects(missing-scenario-file "cannot open the file" --scenario-file /nonexistent.json --out ${out}/x.json)
 vigil_solve_rejects(scenario-and-file "give one of --scenario, --scenario-file" --scenario oncoming --scenario-file ${scenarios}/oncoming.json --t-adv 0 --out ${out}/x.json)
