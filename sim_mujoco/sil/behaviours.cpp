@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 namespace vigil::sim {
 
@@ -45,25 +45,71 @@ Lapse draw_lapse(std::uint64_t seed, int agent) {
   return l;
 }
 
+namespace {
+
+// The columns of a replay line, for messages.
+constexpr const char* kReplayColumns[4] = {"t, s", "x, m", "y, m", "v, m/s"};
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  for (char c : line) {
+    if (c == ',')
+      fields.emplace_back();
+    else
+      fields.back() += c;
+  }
+  return fields;
+}
+
+// A field is a number only if the whole of it (spaces around it aside) is
+// one: "3abc" is not 3, and an empty field is not 0.
+bool finite_number(const std::string& field, double& out) {
+  const std::size_t b = field.find_first_not_of(" \t");
+  if (b == std::string::npos) return false;
+  const std::string f = field.substr(b, field.find_last_not_of(" \t") - b + 1);
+  char* end = nullptr;
+  out = std::strtod(f.c_str(), &end);
+  return end == f.c_str() + f.size() && std::isfinite(out);
+}
+
+}  // namespace
+
 bool load_replay(const std::string& path, std::vector<ReplaySample>& out, std::string& error) {
   std::ifstream in(path);
   if (!in) return error = "cannot open replay file '" + path + "'", false;
   std::string line;
   int number = 0;
+  bool first = true;
   out.clear();
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty() || (number == 1 && line.find_first_of("0123456789-") != 0)) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    ReplaySample s{};
-    if (!(fields >> s.t_s >> s.x_m >> s.y_m >> s.v_m_s) ||
-        !std::isfinite(s.t_s + s.x_m + s.y_m + s.v_m_s)) {
-      error = path + ":" + std::to_string(number) + ": expected 't,x,y,v' (s, m, m, m/s)";
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // a file with Windows line ends
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const std::vector<std::string> fields = split_csv(line);
+    double v[4];
+    // The first line is a header when none of its fields is a number; one
+    // that is partly numbers is a broken data line and reported as one.
+    if (first) {
+      first = false;
+      bool any_number = false;
+      for (const std::string& f : fields) any_number = any_number || finite_number(f, v[0]);
+      if (!any_number) continue;
+    }
+    const std::string at = path + ":" + std::to_string(number) + ": ";
+    if (fields.size() != 4) {
+      error = at + "expected 4 comma-separated fields t,x,y,v (s, m, m, m/s), got " +
+              std::to_string(fields.size());
       return false;
     }
+    for (int c = 0; c < 4; ++c)
+      if (!finite_number(fields[std::size_t(c)], v[c])) {
+        error = at + "field " + std::to_string(c + 1) + " (" + kReplayColumns[c] +
+                ") is not a finite number: \"" + fields[std::size_t(c)] + "\"";
+        return false;
+      }
+    const ReplaySample s{v[0], v[1], v[2], v[3]};
     if (!out.empty() && !(s.t_s > out.back().t_s)) {
-      error = path + ":" + std::to_string(number) + ": time must increase";
+      error = at + "time must increase";
       return false;
     }
     out.push_back(s);

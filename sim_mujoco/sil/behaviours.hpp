@@ -37,7 +37,10 @@ Lapse draw_lapse(std::uint64_t seed, int agent);
 struct ReplaySample {
   double t_s, x_m, y_m, v_m_s;
 };
-// Reads "t,x,y,v" lines (a header line allowed); false with a message on error.
+// Reads "t,x,y,v" lines (s, m, m, m/s): exactly four comma-separated
+// fields, each wholly a finite number, time increasing; a first line none
+// of whose fields is a number is a header. False with a message naming the
+// file and line.
 bool load_replay(const std::string& path, std::vector<ReplaySample>& out, std::string& error);
 
 struct AgentTargets {

@@ -199,6 +199,26 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
   set_tests_properties(sil-rejects${id} PROPERTIES LABELS sim)
 endforeach()
 
+# A bad replay file: exit code 2, the file, line and field on stderr, and
+# nothing run. replay_rejects(NAME REGEX LINES): the CSV is LINES (printf's
+# escapes).
+function(replay_rejects name regex lines)
+  sil_test(sil-rejects-replay-${name}
+    "mkdir -p ${runs}"
+    "printf '${lines}' > ${runs}/replay-${name}.csv"
+    "rm -rf ${runs}/bad-replay-${name}"
+    "${expect_failure} --status 2 '${regex}' ${sil} --behavior replay --replay ${runs}/replay-${name}.csv ${quiet} --out ${runs}/bad-replay-${name}"
+    "test ! -e ${runs}/bad-replay-${name}")
+endfunction()
+replay_rejects(trailing-junk "replay-trailing-junk\\.csv:3: field 4 \\(v, m/s\\) is not a finite number: \"3abc\""
+  "t,x,y,v\\n0,-1.5,15,3\\n1,-1.5,12,3abc\\n")
+replay_rejects(fifth-column "replay-fifth-column\\.csv:1: expected 4 comma-separated fields t,x,y,v \\(s, m, m, m/s\\), got 5"
+  "0,-1.5,15,3,0\\n1,-1.5,12,3,0\\n")
+# A first line of numbers is data even when it starts with '.': here it is
+# the second sample that goes back in time.
+replay_rejects(first-line-is-data "replay-first-line-is-data\\.csv:2: time must increase"
+  ".5,-1.5,15,3\\n0.25,-1.5,12,3\\n1,-1.5,9,3\\n")
+
 # A bad scenario file: exit code 2, the JSON path and the problem on
 # stderr, and no output folder.
 sil_test(sil-rejects-bad-scenario-file
