@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -237,6 +238,9 @@ planner::CostTerm<double> read_term(const json& v, const std::string& path, cons
   t.weight = at_least(f.required("weight"), f.at("weight"), 0.0, false);
   if (t.kind == TermKind::lane_centre || t.kind == TermKind::adversarial)
     forbid(f, "ref", kind + " terms have no ref");
+  else if (t.kind == TermKind::proximity)
+    // d_prox m: the term acts only closer than it, so ref <= 0 would never act.
+    t.ref = at_least(f.required("ref"), f.at("ref"), 0.0, true);
   else
     t.ref = number(f.required("ref"), f.at("ref"));
   return t;
@@ -261,6 +265,13 @@ planner::ConstraintRow<double> read_row(const json& v, const std::string& path, 
   const bool magnitude = r.kind != RowKind::speed_min && r.kind != RowKind::speed_max;
   r.bound = magnitude ? at_least(f.required("bound"), f.at("bound"), 0.0, false)
                       : number(f.required("bound"), f.at("bound"));
+  // The bicycle's yaw rate is v tan(phi) / L: a bound at or past pi/2 would
+  // let the solver turn the wheels through the singularity that the steering
+  // limit of scenarios.md exists to keep it from.
+  constexpr double kHalfPi = 1.5707963267948966;
+  if ((r.kind == RowKind::steer_min || r.kind == RowKind::steer_max) && !(r.bound < kHalfPi))
+    fail(f.at("bound"), "a steering bound must be < pi/2 rad (" + number_text(kHalfPi) +
+                            ", where tan(phi) is singular), got " + number_text(r.bound));
   return r;
 }
 
@@ -288,8 +299,36 @@ void read_list(const Fields& f, const json& v, const char* key, const char* one,
   }
 }
 
+// The planner's lane terms measure only the distance to the centre line, so
+// a lane listed against the direction of travel solves like the right one;
+// but SIL's progress, its agents' lane keeping and the bends all follow the
+// points' order, and would run backwards. The direction is taken where the
+// planner's nearest_point puts the player (the earlier segment at a vertex).
+void check_lane_direction(const PlayerScenario& p, const std::string& pts_path,
+                          const std::string& x0_path) {
+  planner::Polyline<double> lane;
+  lane.count = int(p.lane_points_m.size());
+  for (int k = 0; k < lane.count; ++k)
+    lane.points[std::size_t(k)] << p.lane_points_m[std::size_t(k)][0],
+        p.lane_points_m[std::size_t(k)][1];
+  const auto near = planner::nearest_point(lane, Eigen::Vector2d(p.x0[0], p.x0[1]));
+  // The normal is the segment's direction turned left: turn it back.
+  const double along_x = near.normal(1), along_y = -near.normal(0);
+  const double theta = p.x0[2];  // from +y: the heading is (sin theta, cos theta)
+  const double cos_angle = along_x * std::sin(theta) + along_y * std::cos(theta);
+  // A little slack so that a heading at exactly 90 degrees is not a draw of rounding.
+  if (cos_angle < -1e-9) {
+    const double deg = std::acos(std::max(-1.0, cos_angle)) * 180.0 / 3.141592653589793;
+    fail(pts_path, "the lane runs against the player's initial heading: at the point nearest " +
+                       x0_path + " (" + number_text(p.x0[0]) + ", " + number_text(p.x0[1]) +
+                       ") it points " + number_text(std::round(deg)) + " degrees away from " +
+                       x0_path + "[2] = " + number_text(theta) +
+                       " rad (from +y); list the points in the direction of travel");
+  }
+}
+
 PlayerScenario read_player(const json& v, const std::string& path, const Shape& sh, int i,
-                           int& terms_so_far, int& rows_so_far) {
+                           double control_regularisation, int& terms_so_far, int& rows_so_far) {
   const Fields f(
       v, path,
       {"name", "model", "wheelbase_m", "x0", "input_weights", "lane", "terms", "constraints"});
@@ -312,6 +351,14 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
                  "state", false);
   p.input_weights = numbers(f.required("input_weights"), f.at("input_weights"),
                             std::size_t(m.controls), m.control_layout, m.name, "control", true);
+  // validate()'s rule: a player's best response needs R_ii + regularisation
+  // positive definite, so a zero weight needs control_regularisation > 0.
+  for (std::size_t a = 0; a < p.input_weights.size(); ++a)
+    if (!(p.input_weights[a] + control_regularisation > 0.0))
+      fail(item(f.at("input_weights"), a),
+           "must be > 0 while control_regularisation is 0 (R_ii + control_regularisation must be "
+           "positive for the player's best response to exist), got " +
+               number_text(p.input_weights[a]));
 
   const std::string lane_path = f.at("lane");
   const Fields lane(f.required("lane"), lane_path, {"points_m", "half_width_m"});
@@ -335,6 +382,7 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
     p.lane_points_m.push_back(q);
   }
   p.lane_half_width_m = at_least(lane.required("half_width_m"), lane.at("half_width_m"), 0.0, true);
+  check_lane_direction(p, pts_path, f.at("x0"));
 
   read_list(
       f, v, "terms", "cost term", sh.max_terms, terms_so_far, sh,
@@ -342,6 +390,17 @@ PlayerScenario read_player(const json& v, const std::string& path, const Shape& 
   read_list(
       f, v, "constraints", "constraint", sh.max_rows, rows_so_far, sh,
       [&](const json& r, const std::string& at) { p.rows.push_back(read_row(r, at, sh, i)); });
+  // One lane width, not two: the planner's lane row enforces its own bound,
+  // while SIL's lane departures, the solution file and the plots use the
+  // lane's half_width_m. Were they allowed to differ, a run would be judged
+  // against a lane other than the one it was planned in.
+  for (std::size_t k = 0; k < p.rows.size(); ++k)
+    if (p.rows[k].kind == planner::RowKind::lane && p.rows[k].bound != p.lane_half_width_m)
+      fail(item(f.at("constraints"), k) + ".bound",
+           "a lane row's bound (d_lane " + number_text(p.rows[k].bound) + " m) must equal " +
+               lane.at("half_width_m") + " (" + number_text(p.lane_half_width_m) +
+               " m): the planner enforces the row's bound, SIL's lane departures, the solution "
+               "file and the plots use the lane's half width");
   return p;
 }
 
@@ -390,12 +449,66 @@ Scenario read(const json& root) {
   int terms = 0, rows = 0;
   std::set<std::string> names;
   for (std::size_t i = 0; i < players.size(); ++i) {
-    s.players.push_back(read_player(players[i], item("players", i), *sh, int(i), terms, rows));
+    s.players.push_back(read_player(players[i], item("players", i), *sh, int(i),
+                                    s.control_regularisation, terms, rows));
     if (!names.insert(s.players.back().name).second)
       fail(item("players", i) + ".name", "\"" + s.players.back().name + "\" is used twice");
   }
   return s;
 }
+
+// JSON allows a key twice in one object and nlohmann keeps the last, so an
+// edit that adds a key already further up would silently lose to it (or
+// win, depending on where it went). The parser's callback sees every key as
+// it is read; this keeps, per open object or array, the keys seen so far and
+// where it is, so that the message names the object's path.
+class DuplicateKeys {
+ public:
+  bool see(json::parse_event_t event, const json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        open_.push_back({event == E::array_start, 0, {}, {}});
+        break;
+      case E::key: {
+        Open& o = open_.back();
+        o.key = parsed.get<std::string>();
+        if (!o.keys.insert(o.key).second)
+          fail(path_of_top(), "field \"" + o.key + "\" appears twice (JSON would keep the last)");
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        open_.pop_back();
+        element_done();
+        break;
+      case E::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    bool array;
+    std::size_t done;  // array: elements read so far, the index of the one being read
+    std::string key;   // object: the key being read
+    std::set<std::string> keys;
+  };
+  void element_done() {
+    if (!open_.empty() && open_.back().array) ++open_.back().done;
+  }
+  // The path of the innermost open object, as the reader spells paths.
+  std::string path_of_top() const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+      path = open_[i].array ? item(path, open_[i].done) : child(path, open_[i].key.c_str());
+    return path;
+  }
+  std::vector<Open> open_;
+};
 
 // Short arrays and flat objects on one line, everything else one key per line.
 bool flat(const json& v) {
@@ -451,7 +564,13 @@ const char* scenario_games() { return "oncoming, intersection"; }
 std::string parse_scenario(const std::string& content, Scenario& out) {
   json root;
   try {
-    root = json::parse(content);
+    // The parser copies its callback: the state stays here, held by reference.
+    DuplicateKeys keys;
+    root = json::parse(content, [&keys](int /*depth*/, json::parse_event_t event, json& parsed) {
+      return keys.see(event, parsed);
+    });
+  } catch (const Bad& b) {
+    return b.message;
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const std::size_t tag = what.find("] ");

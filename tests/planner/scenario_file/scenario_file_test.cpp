@@ -217,6 +217,65 @@ TEST(ScenarioFile, NegativeWeights) {
   EXPECT_EQ(error_of(doc), "players[0].input_weights[1]: must be >= 0, got -0.5");
 }
 
+// validate() needs R_ii + control_regularisation > 0 entry by entry; the
+// loader names the entry instead of the planner's generic bad_parameter.
+TEST(ScenarioFile, AZeroInputWeightNeedsControlRegularisation) {
+  json doc = dump_json("oncoming");  // control_regularisation 0
+  doc["players"][1]["input_weights"] = {50.0, 0.0};
+  EXPECT_EQ(error_of(doc),
+            "players[1].input_weights[1]: must be > 0 while control_regularisation is 0 (R_ii + "
+            "control_regularisation must be positive for the player's best response to exist), "
+            "got 0");
+  doc["control_regularisation"] = 1e-3;
+  Scenario s;
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::OncomingSpec<double, 150> g;
+  EXPECT_EQ(tools::to_game_spec(s, 0.0, g), "");
+  doc = dump_json("intersection");  // control_regularisation 5
+  doc["players"][2]["input_weights"] = {0.0, 0.0};
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::IntersectionSpec<double, 150> h;
+  EXPECT_EQ(tools::to_game_spec(s, 0.0, h), "");
+}
+
+// A proximity term acts only closer than d_prox: ref <= 0 would make it
+// silently inert.
+TEST(ScenarioFile, AProximityTermsDistanceMustBePositive) {
+  json doc = dump_json("oncoming");
+  json& term = doc["players"][1]["terms"][3];
+  ASSERT_EQ(term["kind"], "proximity");
+  term["ref"] = -5.0;
+  EXPECT_EQ(error_of(doc), "players[1].terms[3].ref: must be > 0, got -5");
+  term["ref"] = 0.0;
+  EXPECT_EQ(error_of(doc), "players[1].terms[3].ref: must be > 0, got 0");
+  term["ref"] = 0.5;
+  EXPECT_EQ(error_of(doc), "");
+  // Other refs keep their sign: a speed or heading reference may be negative.
+  doc = dump_json("oncoming");
+  doc["players"][1]["terms"][1]["ref"] = -1.0;
+  EXPECT_EQ(error_of(doc), "");
+}
+
+TEST(ScenarioFile, SteeringBoundsStayShortOfTheTangentsSingularity) {
+  for (int row : {4, 5}) {  // the ego's steer_min, steer_max
+    json doc = dump_json("oncoming");
+    json& bound = doc["players"][0]["constraints"][std::size_t(row)]["bound"];
+    bound = 2.0;
+    const std::string path = "players[0].constraints[" + std::to_string(row) + "].bound";
+    EXPECT_EQ(error_of(doc),
+              path +
+                  ": a steering bound must be < pi/2 rad (1.57079632679, where tan(phi) is "
+                  "singular), got 2");
+    bound = 1.5707963267948966;
+    EXPECT_EQ(error_of(doc),
+              path +
+                  ": a steering bound must be < pi/2 rad (1.57079632679, where tan(phi) is "
+                  "singular), got 1.57079632679");
+    bound = 1.5;
+    EXPECT_EQ(error_of(doc), "");
+  }
+}
+
 TEST(ScenarioFile, IndicesOutOfRange) {
   json doc = dump_json("oncoming");
   doc["players"][1]["terms"][2]["other"] = 2;
@@ -275,6 +334,75 @@ TEST(ScenarioFile, BadLanes) {
   doc = dump_json("oncoming");
   doc["players"][0]["lane"]["half_width_m"] = 0;
   EXPECT_EQ(error_of(doc), "players[0].lane.half_width_m: must be > 0, got 0");
+}
+
+// The planner solves a reversed lane like the right one (it sees only the
+// distance to it); SIL's progress and lane keeping would run backwards.
+TEST(ScenarioFile, ALaneAgainstThePlayersHeadingIsRejected) {
+  json doc = dump_json("oncoming");
+  doc["players"][0]["lane"]["points_m"] = {{1.5, 1000.0}, {1.5, -1000.0}};
+  EXPECT_EQ(error_of(doc),
+            "players[0].lane.points_m: the lane runs against the player's initial heading: at the "
+            "point nearest players[0].x0 (1.5, -15) it points 180 degrees away from "
+            "players[0].x0[2] = 0 rad (from +y); list the points in the direction of travel");
+  doc = dump_json("oncoming");  // the oncoming car heads south (theta = pi)
+  doc["players"][1]["lane"]["points_m"] = {{-1.5, -1000.0}, {-1.5, 1000.0}};
+  EXPECT_NE(error_of(doc).find("players[1].lane.points_m: the lane runs against"),
+            std::string::npos);
+  doc = dump_json("intersection");  // the pedestrian walks east (theta = pi/2)
+  doc["players"][2]["lane"]["points_m"] = {{1000.0, 16.0}, {-1000.0, 16.0}};
+  EXPECT_NE(error_of(doc).find("players[2].lane.points_m: the lane runs against"),
+            std::string::npos);
+  // Across the lane is not against it; a little more than 90 degrees is.
+  doc = dump_json("oncoming");
+  doc["players"][0]["x0"][2] = 1.5707963267948966;
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][0]["x0"][2] = -1.5707963267948966;
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][0]["x0"][2] = 1.5707963267948966 + 0.1;
+  EXPECT_NE(error_of(doc).find("it points 96 degrees away from players[0].x0[2] = 1.67079632679"),
+            std::string::npos)
+      << error_of(doc);
+  // The direction counts where the player is, not at the lane's start: this
+  // lane starts northward, far from the oncoming car, which it meets heading
+  // south.
+  doc = dump_json("oncoming");
+  doc["players"][1]["lane"]["points_m"] = {{0.0, 50.0}, {-1.5, 100.0}, {-1.5, -1000.0}};
+  EXPECT_EQ(error_of(doc), "");
+  doc["players"][1]["x0"][0] = 1.0;  // now nearest the northward start (1.6 m from it)
+  doc["players"][1]["x0"][1] = 70.0;
+  EXPECT_NE(error_of(doc).find("players[1].lane.points_m: the lane runs against"),
+            std::string::npos);
+}
+
+// The planner enforces the lane row's bound; SIL and the plots judge the run
+// by the lane's half_width_m. The two must be one number.
+TEST(ScenarioFile, ALaneRowsBoundIsTheLanesHalfWidth) {
+  json doc = dump_json("oncoming");
+  ASSERT_EQ(doc["players"][0]["constraints"][1]["kind"], "lane");
+  doc["players"][0]["lane"]["half_width_m"] = 0.05;
+  EXPECT_EQ(error_of(doc),
+            "players[0].constraints[1].bound: a lane row's bound (d_lane 2.5 m) must equal "
+            "players[0].lane.half_width_m (0.05 m): the planner enforces the row's bound, SIL's "
+            "lane departures, the solution file and the plots use the lane's half width");
+  doc = dump_json("intersection");
+  doc["players"][2]["constraints"][0]["bound"] = 3.0;
+  EXPECT_NE(error_of(doc).find("players[2].constraints[0].bound: a lane row's bound (d_lane 3 m) "
+                               "must equal players[2].lane.half_width_m (2.5 m)"),
+            std::string::npos)
+      << error_of(doc);
+  // Both changed together: the game's lane is 3 m wide for all.
+  doc["players"][2]["lane"]["half_width_m"] = 3.0;
+  Scenario s;
+  ASSERT_EQ(tools::parse_scenario(doc.dump(), s), "");
+  planner::scenario::IntersectionSpec<double, 150> g;
+  ASSERT_EQ(tools::to_game_spec(s, 0.0, g), "");
+  EXPECT_EQ(g.lanes[2].half_width_m, 3.0);
+  // Without a lane row the half width only describes the lane.
+  doc = dump_json("oncoming");
+  doc["players"][1]["constraints"].erase(0);
+  doc["players"][1]["lane"]["half_width_m"] = 1.75;
+  EXPECT_EQ(error_of(doc), "");
 }
 
 TEST(ScenarioFile, WrongStateLength) {
@@ -367,6 +495,39 @@ TEST(ScenarioFile, FileNotFoundAndNotJson) {
   json doc = dump_json("oncoming");
   doc["format"] = "vigil.solution/1";
   EXPECT_EQ(error_of(doc), "format: expected \"vigil.scenario/1\", got \"vigil.solution/1\"");
+}
+
+// The dump's text with `from` (which must occur) replaced by `to`: a
+// json object cannot hold a key twice, so duplicates are edits of the text.
+std::string edited_text(const char* game, const std::string& from, const std::string& to) {
+  std::string text = dump_text(game);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(ScenarioFile, AKeyGivenTwiceInOneObjectIsNamedWithItsPath) {
+  Scenario s;
+  EXPECT_EQ(
+      tools::parse_scenario(
+          edited_text("oncoming", "\"t_adv_s\": 2.5,", "\"t_adv_s\": 2.5, \"t_adv_s\": 1.0,"), s),
+      "(top level): field \"t_adv_s\" appears twice (JSON would keep the last)");
+  // Nested: the second player's second term, past arrays and objects before it.
+  EXPECT_EQ(tools::parse_scenario(edited_text("oncoming", "\"weight\": 5.0, \"ref\": 3.0}",
+                                              "\"weight\": 5.0, \"ref\": 3.0, \"ref\": 4.0}"),
+                                  s),
+            "players[1].terms[1]: field \"ref\" appears twice (JSON would keep the last)");
+  std::string text = dump_text("intersection");
+  const std::string term = "{\"kind\": \"lane_centre\", \"weight\": 25.0}";
+  const std::size_t last = text.rfind(term);
+  ASSERT_NE(last, std::string::npos);
+  text.replace(last, term.size(),
+               "{\"kind\": \"lane_centre\", \"kind\": \"speed\", \"weight\": 25.0}");
+  EXPECT_EQ(tools::parse_scenario(text, s),
+            "players[2].terms[0]: field \"kind\" appears twice (JSON would keep the last)");
+  // The same key in different objects is no duplicate.
+  EXPECT_EQ(tools::parse_scenario(dump_text("intersection"), s), "");
 }
 
 TEST(ScenarioFile, NamesMustBeUniqueMuJoCoNames) {
