@@ -21,8 +21,9 @@ struct LoopConfig {
   // An infeasible plan replaces the executed one unless its max violation
   // is worse by more than this (m, m/s, rad).
   double infeasible_margin = 0.05;
-  // An unconverged plan is refused when any player's lane, speed or steering
-  // row is violated by more than this (m, m/s, rad).
+  // An unconverged plan is refused when one of the ego's lane, speed or
+  // steering rows is violated by more than this (m, m/s, rad) beyond what
+  // the measured state already violates.
   double conduct_tolerance = 0.05;
   // ... and when, within this look-ahead, it comes closer to another road
   // user's benign prediction than their proximity row asks (firmware/

@@ -137,7 +137,7 @@ class PlannerLoop {
  private:
   // The solver polls expired() between iterations and calls service()
   // every few steps inside them, so command ticks due during a solve wait
-  // for at most a few steps of it (not a whole iteration, ~13 ms on the M7).
+  // for at most a few steps of it (not a whole iteration, ~10 ms on the M7).
   // Ticks at or after the release time wait for the plan being staged.
   struct Deadline {
     PlannerLoop* loop;

@@ -109,7 +109,7 @@ struct AgentPlan {
 struct TrajectoryFrame {
   std::uint32_t seq = 0;
   Micros time_us = 0;     // cycle start
-  Micros plan_t0_us = 0;  // when the plan's x_0 was measured (0: INIT's guess)
+  Micros plan_t0_us = 0;  // when the plan's x_0 was measured
   bool fresh = false;     // this cycle's solve; else the plan being executed
   std::uint8_t players = 0;
   std::uint8_t knots = 0;

@@ -41,7 +41,7 @@ bool check(SemihostingConsole& console, bool ok, const char* what) {
 }
 
 // Exactly 2 instructions per iteration, so with -icount shift=0 (1 ns per
-// instruction) n iterations take 4n ns of virtual time.
+// instruction) n iterations take 2n ns of virtual time.
 void spin_instructions(std::uint32_t iterations) {
   asm volatile(
       "1: subs %0, %0, #1\n"

@@ -66,14 +66,17 @@ TEST(Deadline, LongSolveIsStoppedByItsBudgetAndCommandsKeepFlowing) {
   const hal::LoopCounters& k = rig.loop().counters();
   std::printf(
       "intersection, 20 ms budget: %u overruns in %u solves, solve max %u us, "
-      "command ticks at most %u us late\n",
-      unsigned(k.overruns), unsigned(k.solves), unsigned(k.solve_us_max),
+      "%u command ticks, at most %u us late\n",
+      unsigned(k.overruns), unsigned(k.solves), unsigned(k.solve_us_max), unsigned(k.command_ticks),
       unsigned(k.command_late_us_max));
   EXPECT_GE(k.overruns, 1u) << "the budget never bound: the test lost its point";
   const std::uint32_t overshoot_bound_us = 15000;  // >30 iterations of this game
   EXPECT_LE(k.solve_us_max, cfg.solve_budget_us + overshoot_bound_us);
   // Ticks that fell inside a solve were served from its deadline polls.
   EXPECT_LE(k.command_late_us_max, overshoot_bound_us);
+  EXPECT_EQ(k.command_late, 0u) << "a tick served more than a command period late";
+  // Every 10 ms from READY on: 10 cycles after INIT.
+  EXPECT_EQ(k.command_ticks, 100u);
   EXPECT_EQ(k.slips, 0u);
   EXPECT_EQ(k.cycles, 11u);
   // Whether 20 ms suffices for this game decides the mode, not the deadline

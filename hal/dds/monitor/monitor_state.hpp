@@ -36,7 +36,7 @@ class MonitorState {
  private:
   vigil_telemetry_PlannerStatus last_{};
   SeqTracker status_seq_, event_seq_, plan_seq_, states_seq_;
-  std::vector<double> solve_ms_;  // every status received: the run's percentiles
+  std::vector<double> solve_ms_;  // every solved status received: the run's percentiles
   std::deque<std::pair<std::uint64_t, Clock::time_point>> recent_;  // loop time, arrival
   std::deque<vigil_telemetry_Event> events_;                        // newest last
   std::string last_gap_;
