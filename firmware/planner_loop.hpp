@@ -383,6 +383,8 @@ class PlannerLoop {
         hal_->states.read(in) && !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
     if (have_state)
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
+    else
+      ++counters_.tick_inputs_rejected;
     // READY before its first plan: hold the steering angle and acceleration
     // the car has, rather than command zeros it never asked for.
     hal::Command c;
@@ -512,6 +514,8 @@ class PlannerLoop {
     for (int i = 0; i < P::N; ++i) f.cost[i] = double(ws_.stats.cost[i]);
     f.min_separation_m = double(last_separation_m_);
     if (!hal_->telemetry.link_up()) ++counters_.telemetry_down_cycles;
+    counters_.telemetry_lost =
+        std::uint32_t(std::min<std::uint64_t>(hal_->telemetry.frames_lost(), 0xffffffffu));
     f.counters = counters_;
     if (!hal_->telemetry.publish(f)) ++counters_.telemetry_drops;
   }

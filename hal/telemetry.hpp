@@ -55,6 +55,10 @@ struct LoopCounters {
   std::uint32_t telemetry_drops = 0;     // frames the sink refused
   std::uint32_t mode_transitions = 0;
   std::uint32_t telemetry_down_cycles = 0;  // cycles whose status found the sink's link down
+  std::uint32_t telemetry_lost = 0;  // frames the sink took, then could not deliver (frames_lost)
+  // Command ticks whose state read failed or was rejected: they applied the
+  // plan's feed-forward (in SAFE_STOP, the stop's dead reckoning).
+  std::uint32_t tick_inputs_rejected = 0;
 };
 
 struct StatusFrame {
@@ -135,6 +139,10 @@ class TelemetrySink {
   // False while the link behind the sink cannot deliver anything (never
   // started, or failed); the loop counts such cycles in its status.
   virtual bool link_up() const { return true; }
+  // Frames publish() took that the link then failed to deliver (a write
+  // that failed or timed out behind the ring), which its return value
+  // could not say; the loop copies the count into its status.
+  virtual std::uint64_t frames_lost() const { return 0; }
 
  protected:
   ~TelemetrySink() = default;

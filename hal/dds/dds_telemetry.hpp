@@ -42,6 +42,7 @@ class DdsTelemetry final : public TelemetrySink {
   bool publish(const TrajectoryFrame& f) override { return up() && plans_.try_push(f); }
   bool publish(const StatesFrame& f) override { return up() && states_.try_push(f); }
   bool link_up() const override { return up(); }
+  std::uint64_t frames_lost() const override { return write_errors(); }
 
   // Tests: a held writer thread takes nothing, so the rings fill.
   void hold(bool on) { hold_.store(on, std::memory_order_release); }

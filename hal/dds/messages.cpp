@@ -34,6 +34,8 @@ void to_message(const LoopCounters& in, vigil_telemetry_LoopCounters& out) {
   out.telemetry_drops = in.telemetry_drops;
   out.mode_transitions = in.mode_transitions;
   out.telemetry_down_cycles = in.telemetry_down_cycles;
+  out.telemetry_lost = in.telemetry_lost;
+  out.tick_inputs_rejected = in.tick_inputs_rejected;
 }
 
 vigil_telemetry_Mode mode_of(Mode m) { return vigil_telemetry_Mode(int(m)); }

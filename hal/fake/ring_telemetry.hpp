@@ -3,6 +3,7 @@
 // the newest plan and measured states; `down` makes every publish fail, as
 // a link that is down.
 #include <array>
+#include <cstdint>
 
 #include "hal/telemetry.hpp"
 
@@ -44,12 +45,14 @@ class RingTelemetry final : public TelemetrySink {
     return true;
   }
   bool link_up() const override { return !down; }
+  std::uint64_t frames_lost() const override { return lost; }
   LastN<StatusFrame, Capacity> status;
   LastN<EventFrame, Capacity> events;
   TrajectoryFrame last_plan{};
   StatesFrame last_states{};
   unsigned plans = 0, states = 0;
   bool down = false;
+  std::uint64_t lost = 0;  // what frames_lost() says, as a link's writer would
 };
 
 }  // namespace vigil::hal::fake

@@ -277,6 +277,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["telemetry"] = o.telemetry;
   summary["telemetry_drops"] = k.telemetry_drops;
   summary["telemetry_down_cycles"] = k.telemetry_down_cycles;
+  summary["telemetry_lost"] = k.telemetry_lost;
+  summary["tick_inputs_rejected"] = k.tick_inputs_rejected;
   summary["final_mode"] = hal::to_string(loop.mode());
   json lanes = json::array();
   for (const Marking& mk : world_of(spec).markings) lanes.push_back(mk.points);

@@ -62,6 +62,7 @@ TEST_P(RejectedInput, IsCountedNeverSolvedAndFallsBackThenRecovers) {
       << "the status passes the last solve off as new";
   EXPECT_EQ(c.rejected_inputs, 1u);
   EXPECT_EQ(c.rejected_by_reason[int(reason)], 1u);
+  EXPECT_EQ(c.tick_inputs_rejected, 10u) << "the cycle's 10 command ticks read the same fault";
   EXPECT_EQ(rig.loop().mode(), Mode::degraded);
   EXPECT_EQ(c.fallbacks, 1u);
   EXPECT_FALSE(rig.actuator.last.safe_stop);
@@ -72,6 +73,7 @@ TEST_P(RejectedInput, IsCountedNeverSolvedAndFallsBackThenRecovers) {
   EXPECT_EQ(rig.loop().mode(), Mode::active);
   EXPECT_EQ(rig.loop().counters().solves, solves + 1);
   EXPECT_TRUE(rig.telemetry.status.newest().solved);
+  EXPECT_EQ(rig.loop().counters().tick_inputs_rejected, 10u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -233,6 +235,18 @@ TEST(PlannerLoop, TelemetryLinkDownIsCountedAndTheLoopRunsOn) {
   // the plans of the 3 cycles after INIT.
   EXPECT_EQ(rig.loop().counters().telemetry_drops, 13u);
   EXPECT_EQ(rig.loop().counters().telemetry_down_cycles, 4u);
+}
+
+// Frames the sink took and its link then lost reach the status counters.
+TEST(PlannerLoop, FramesTheLinkLostAfterTakingThemAreCounted) {
+  Rig rig;
+  ASSERT_EQ(rig.start(benign()), Rig::Loop::InitError::none);
+  rig.cycles(2);
+  EXPECT_EQ(rig.telemetry.status.newest().counters.telemetry_lost, 0u);
+  rig.telemetry.lost = 7;
+  rig.cycles(1);
+  EXPECT_EQ(rig.telemetry.status.newest().counters.telemetry_lost, 7u);
+  EXPECT_EQ(rig.loop().counters().telemetry_drops, 0u);
 }
 
 TEST(PlannerLoop, PublishesOnePlanAndOneStateFramePerCycle) {

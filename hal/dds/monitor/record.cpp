@@ -48,7 +48,9 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
       {"commands_saturated", c.commands_saturated},
       {"telemetry_drops", c.telemetry_drops},
       {"mode_transitions", c.mode_transitions},
-      {"telemetry_down_cycles", c.telemetry_down_cycles}};
+      {"telemetry_down_cycles", c.telemetry_down_cycles},
+      {"telemetry_lost", c.telemetry_lost},
+      {"tick_inputs_rejected", c.tick_inputs_rejected}};
   return j.dump();
 }
 
