@@ -21,8 +21,9 @@ const char* to_string(Behaviour b);
 // yielding (not in scenarios.md §4, which has no agent that gives way):
 // cooperative, but while the ego is ahead (within 90 degrees of its
 // heading) it slows linearly from v_ref at kYieldFromM to a stop at
-// kYieldStopM, centre to centre. What the game's cooperative phase assumes
-// of the others; at a crossing it is the driver that gives way.
+// kYieldStopM, rear axle to rear axle (a pedestrian: from its position).
+// What the game's cooperative phase assumes of the others; at a crossing
+// it is the driver that gives way.
 inline constexpr double kYieldFromM = 30.0;
 inline constexpr double kYieldStopM = 12.0;
 

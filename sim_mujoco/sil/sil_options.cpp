@@ -88,7 +88,7 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.t_adv_given = true;
     } else if (flag == "--behavior" || flag == "--behaviour") {
       if (!parse_behaviour(value, o.behaviour))
-        return need("cooperative, distracted, aggressive or replay");
+        return need("cooperative, distracted, aggressive, replay or yielding");
     } else if (flag == "--seed") {
       if (!number(value, 0, 1e15, v) || v != std::floor(v)) return need("a whole number >= 0");
       o.seed = std::uint64_t(v);

@@ -261,7 +261,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["solve_ms"] = {{"p50", percentile(solve_ms, 0.5)},
                          {"p99", percentile(solve_ms, 0.99)},
                          {"max", percentile(solve_ms, 1.0)}};
-  // Lockstep time stands still while the loop computes, so no solve meets
+  // Lockstep time stands still while the loop computes, so no solve misses
   // its deadline in SIL; what a real-time target would have overrun shows here.
   const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
   summary["solves"] = solve_ms.size();

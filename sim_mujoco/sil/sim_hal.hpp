@@ -68,7 +68,7 @@ class SimDriver {
 };
 
 // Lockstep: sleeping steps the physics, and the loop's computation takes no
-// simulated time, so a run repeats bit for bit and no solve meets its
+// simulated time, so a run repeats bit for bit and no solve misses its
 // deadline. Paced (a wall clock and compute_scale > 0): computation takes
 // simulated time too. Between sleeps, now_us() is the time of the last
 // wake-up plus compute_scale x the wall time since, and the world is

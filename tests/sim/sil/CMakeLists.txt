@@ -182,7 +182,7 @@ endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
-foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
+foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected .*replay or yielding"
              "--behavior replay|needs --replay FILE.csv"
              "--t-adv 20|expected seconds in \\[0, 15\\]"
              "--compute-scale 0|expected a factor in \\[0.01, 1000\\]"
