@@ -63,4 +63,32 @@ double arc_length_m(const planner::Polyline<double>& lane, double px, double py)
   return best_s;
 }
 
+double progress_m(const planner::Polyline<double>& lane, const double start[2],
+                  const double end[2]) {
+  return arc_length_m(lane, end[0], end[1]) - arc_length_m(lane, start[0], start[1]);
+}
+
+double lateral_accel_m_s2(double speed_m_s, double steer_rad, double wheelbase_m) {
+  return speed_m_s * speed_m_s * std::tan(steer_rad) / wheelbase_m;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const std::size_t i = std::size_t(std::lround(p * double(values.size() - 1)));
+  return values[std::min(i, values.size() - 1)];
+}
+
+void record_ego_step(RunMetrics& m, const EgoStep& s) {
+  const double lateral = std::fabs(s.lateral_m);
+  m.max_lateral_offset_m = std::max(m.max_lateral_offset_m, lateral);
+  const bool out = lateral > s.lane_half_width_m;
+  if (out && !m.out_of_lane) ++m.lane_departures;
+  m.out_of_lane = out;
+  m.peak_lateral_accel_m_s2 =
+      std::max(m.peak_lateral_accel_m_s2,
+               std::fabs(lateral_accel_m_s2(s.speed_m_s, s.steer_rad, s.wheelbase_m)));
+  m.peak_jerk_m_s3 = std::max(m.peak_jerk_m_s3, std::fabs(s.jerk_m_s3));
+}
+
 }  // namespace vigil::sim

@@ -22,6 +22,15 @@ bool boxes_overlap(const double a[3], const double b[3], const Footprint& f);
 double point_to_box_m(const double car[3], double px, double py, const Footprint& f);
 // Arc length of the nearest point on the polyline (m).
 double arc_length_m(const planner::Polyline<double>& lane, double px, double py);
+// How far along the lane (arc length, m) from the start position to the end
+// position; negative when the end is behind the start.
+double progress_m(const planner::Polyline<double>& lane, const double start[2],
+                  const double end[2]);
+// A bicycle's lateral acceleration, v^2 tan(phi) / L (m/s^2).
+double lateral_accel_m_s2(double speed_m_s, double steer_rad, double wheelbase_m);
+// The element at rank round(p (n - 1)) of the sorted values (p in [0, 1]:
+// 0 the least, 1 the greatest); 0 for no values.
+double percentile(std::vector<double> values, double p);
 
 // At or below this the ego counts as standing (m/s): a SAFE_STOP that has
 // stopped creeps at a few cm/s while the controller holds it.
@@ -44,5 +53,16 @@ struct RunMetrics {
   double peak_jerk_m_s3 = 0;         // of the ego's commands
   std::vector<double> separation_m;  // one per physics step
 };
+
+// The ego at one physics step, as the metrics judge it.
+struct EgoStep {
+  double lateral_m;  // signed offset from its lane's centre line
+  double lane_half_width_m;
+  double speed_m_s, steer_rad, wheelbase_m;
+  double jerk_m_s3;  // the command being applied
+};
+// Lane departures, the largest lateral offset, peak lateral acceleration
+// and jerk, updated with one step.
+void record_ego_step(RunMetrics& m, const EgoStep& s);
 
 }  // namespace vigil::sim

@@ -68,13 +68,6 @@ planner::Polyline<double> in_double(const Lane& in) {
   return lane;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::size_t(std::lround(p * double(v.size() - 1)));
-  return v[std::min(i, v.size() - 1)];
-}
-
 template <typename Spec>
 int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
         firmware::PlannerLoop<Spec>& loop) {
@@ -156,15 +149,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       m.min_separation_m = sep;
       m.min_separation_time_s = t_s;
     }
-    const double lateral =
-        std::fabs(planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m);
-    m.max_lateral_offset_m = std::max(m.max_lateral_offset_m, lateral);
-    const bool out = lateral > ego_lane.half_width_m;
-    if (out && !m.out_of_lane) ++m.lane_departures;
-    m.out_of_lane = out;
-    m.peak_lateral_accel_m_s2 =
-        std::max(m.peak_lateral_accel_m_s2, std::fabs(ego[3] * ego[3] / 4.0 * std::tan(ego[4])));
-    m.peak_jerk_m_s3 = std::max(m.peak_jerk_m_s3, std::fabs(driver.last_command().jerk_m_s3));
+    record_ego_step(m,
+                    {planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m,
+                     ego_lane.half_width_m, ego[3], ego[4], 4.0, driver.last_command().jerk_m_s3});
   });
 
   if (loop.init(hal, spec, firmware::LoopConfig{}) !=
@@ -181,7 +168,6 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   }
   double ego0[6];
   world->car_state(0, ego0);
-  const double s_start = arc_length_m(ego_lane, ego0[0], ego0[1]);
   std::vector<double> solve_ms;
   json solve_stops = json::object();  // what ended the cycles' solves, by reason
   const auto wall_start = std::chrono::steady_clock::now();
@@ -255,7 +241,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["min_separation_time_s"] = m.min_separation_time_s;
   summary["lane_departures"] = m.lane_departures;
   summary["max_lateral_offset_m"] = m.max_lateral_offset_m;
-  summary["progress_m"] = arc_length_m(ego_lane, ego_end[0], ego_end[1]) - s_start;
+  summary["progress_m"] = progress_m(ego_lane, ego0, ego_end);
   summary["peak_jerk_m_s3"] = m.peak_jerk_m_s3;
   summary["peak_lateral_accel_m_s2"] = m.peak_lateral_accel_m_s2;
   summary["solve_ms"] = {{"p50", percentile(solve_ms, 0.5)},

@@ -21,7 +21,8 @@ target_link_libraries(vigil-test-sim-no-heap PRIVATE vigil_test_support)
 # step; its mj_step time is printed, not asserted.
 vigil_sim_test(vigil-test-sim-step-work step_work_test.cpp)
 
-# The SIL agents' controllers on their own (where vigil-sil is built).
+# The SIL's agents' controllers, paced clock and metrics on their own (where
+# vigil-sil is built).
 if(TARGET vigil_sil)
   vigil_test(vigil-test-sim-behaviours sim behaviours_test.cpp)
   target_link_libraries(vigil-test-sim-behaviours PRIVATE vigil_sil)
@@ -29,6 +30,8 @@ if(TARGET vigil_sil)
   target_link_libraries(vigil-test-sim-lane-bends PRIVATE vigil_sil)
   vigil_test(vigil-test-sim-paced-clock sim paced_clock_test.cpp)
   target_link_libraries(vigil-test-sim-paced-clock PRIVATE vigil_sil)
+  vigil_test(vigil-test-sim-sil-metrics sim sil_metrics_test.cpp)
+  target_link_libraries(vigil-test-sim-sil-metrics PRIVATE vigil_sil)
 endif()
 
 # vigil-sil end to end.
