@@ -123,6 +123,8 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   RunMetrics m;
   m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
   const Footprint car;
+  // The simulated car's, which a scenario file's planned wheelbase need not be.
+  const double ego_wheelbase_m = world->wheelbase_m(0);
   double ego_speed_before_m_s = 0;  // at the previous physics step
   driver.add_observer([&] {
     double ego[6];
@@ -149,9 +151,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       m.min_separation_m = sep;
       m.min_separation_time_s = t_s;
     }
-    record_ego_step(m,
-                    {planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m,
-                     ego_lane.half_width_m, ego[3], ego[4], 4.0, driver.last_command().jerk_m_s3});
+    record_ego_step(m, {planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m,
+                        ego_lane.half_width_m, ego[3], ego[4], ego_wheelbase_m,
+                        driver.last_command().jerk_m_s3});
   });
 
   if (loop.init(hal, spec, firmware::LoopConfig{}) !=
