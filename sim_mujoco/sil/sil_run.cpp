@@ -72,6 +72,20 @@ template <typename Spec>
 int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
         firmware::PlannerLoop<Spec>& loop) {
   using P = typename Spec::P;
+  const firmware::LoopConfig cfg{};
+  // A cycle is one replan period whatever the game's step, and the warm start
+  // moves on by whole steps: a file's dt_s must divide the period. The loop
+  // refuses it too, but without naming the file or dt_s.
+  if (firmware::check(cfg, double(spec.dt_s)) == firmware::ConfigError::command_not_divisor &&
+      cfg.replan_period_us % cfg.command_period_us == 0) {
+    std::fprintf(stderr,
+                 "vigil-sil: %s%s: dt_s %g s does not divide the loop's replan period of %g s "
+                 "(a cycle must be a whole number of planner steps)\n",
+                 o.scenario_file.empty() ? "scenario " : "scenario file ",
+                 o.scenario_file.empty() ? o.scenario.c_str() : o.scenario_file.c_str(),
+                 double(spec.dt_s), double(cfg.replan_period_us) * 1e-6);
+    return 2;
+  }
   std::string error;
   std::unique_ptr<World> world = World::build(world_of(spec), models_dir, error);
   if (!world) {
@@ -108,7 +122,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   LockstepClock clock(driver, &stopwatch, o.compute_scale);
   SimStates states(driver, o.sensors);
   SimActuator actuator(driver);
-  const int cycles = int(std::lround(o.duration_s / double(spec.dt_s)));
+  const int cycles = int(std::lround(o.duration_s * 1e6 / double(cfg.replan_period_us)));
   RecordingTelemetry telemetry(std::size_t(cycles) + 8, 4096);
   hal::dds::TelemetryLink link;
   if (o.telemetry && !link.open("vigil-sil", o.domain)) return 2;
@@ -156,8 +170,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
                         driver.last_command().jerk_m_s3});
   });
 
-  if (loop.init(hal, spec, firmware::LoopConfig{}) !=
-      firmware::PlannerLoop<Spec>::InitError::none) {
+  if (loop.init(hal, spec, cfg) != firmware::PlannerLoop<Spec>::InitError::none) {
     std::fprintf(stderr, "vigil-sil: the loop refused its configuration: %s\n",
                  firmware::to_string(loop.config_error()));
     return 2;
@@ -251,7 +264,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
                          {"max", percentile(solve_ms, 1.0)}};
   // Lockstep time stands still while the loop computes, so no solve misses
   // its deadline in SIL; what a real-time target would have overrun shows here.
-  const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
+  const double budget_ms = double(cfg.solve_budget_us) * 1e-3;
   summary["solves"] = solve_ms.size();
   summary["solves_over_budget"] =
       std::count_if(solve_ms.begin(), solve_ms.end(), [&](double v) { return v > budget_ms; });

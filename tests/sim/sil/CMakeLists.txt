@@ -178,6 +178,14 @@ sil_test(sil-edited-scenario-file-changes-the-run
   "${sil} --scenario oncoming --t-adv 0 ${short} --out ${runs}/builtin-unedited"
   "${check} expect ${runs}/file-edited lanes.1.0.0 eq -3.0"
   "${check} differ ${runs}/file-edited ${runs}/builtin-unedited")
+# A cycle is the loop's 100 ms replan period whatever the file's dt_s: at
+# 0.05 s, two planner steps a cycle, 1 s is 10 cycles (not 20).
+sil_test(sil-scenario-file-dt-is-not-the-cycle
+  "mkdir -p ${runs}"
+  "${edit} ${scenarios}/oncoming.json ${runs}/dt-0.05.json 'dt_s=0.05'"
+  "${sil} --scenario-file ${runs}/dt-0.05.json --t-adv 0 --duration 1 ${quiet} --out ${runs}/file-dt-0.05"
+  "${check} expect ${runs}/file-dt-0.05 cycles eq 10"
+  "${check} finite ${runs}/file-dt-0.05")
 endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
@@ -207,6 +215,13 @@ sil_test(sil-rejects-bad-scenario-file
   "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/bad-oncoming.json 'players.1.terms.0.weight>wieght'"
   "${expect_failure} --status 2 'scenario file .*: players\\[1\\]\\.terms\\[0\\]: unknown field \"wieght\"' ${sil} --scenario-file ${runs}/bad-oncoming.json ${quiet} --out ${runs}/bad-file"
   "test ! -e ${runs}/bad-file")
+# A dt_s that does not divide the 100 ms replan period: the file and dt_s named.
+sil_test(sil-rejects-dt-that-does-not-divide-the-replan-period
+  "rm -rf ${runs}/bad-dt"
+  "mkdir -p ${runs}"
+  "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/dt-0.2.json 'dt_s=0.2'"
+  "${expect_failure} --status 2 'scenario file .*/dt-0.2.json: dt_s 0.2 s does not divide the loop.s replan period of 0.1 s' ${sil} --scenario-file ${runs}/dt-0.2.json ${quiet} --out ${runs}/bad-dt"
+  "test ! -e ${runs}/bad-dt")
 sil_test(sil-rejects-missing-scenario-file
   "${expect_failure} --status 2 'scenario file /nonexistent.json: cannot open the file' ${sil} --scenario-file /nonexistent.json ${quiet} --out ${runs}/bad-missing")
 sil_test(sil-rejects-scenario-and-scenario-file
