@@ -50,8 +50,7 @@ struct RunMetrics {
   bool out_of_lane = false;
   double max_lateral_offset_m = 0;
   double peak_lateral_accel_m_s2 = 0;
-  double peak_jerk_m_s3 = 0;         // of the ego's commands
-  std::vector<double> separation_m;  // one per physics step
+  double peak_jerk_m_s3 = 0;  // of the ego's commands
 };
 
 // The ego at one physics step, as the metrics judge it.

@@ -135,7 +135,6 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   // Metrics at every physics step.
   const planner::Polyline<double> ego_lane = in_double(spec.lanes[0]);
   RunMetrics m;
-  m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
   const Footprint car;
   // The simulated car's, which a scenario file's planned wheelbase need not be.
   const double ego_wheelbase_m = world->wheelbase_m(0);
@@ -160,7 +159,6 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       }
     }
     ego_speed_before_m_s = ego[3];
-    m.separation_m.push_back(sep);
     if (sep < m.min_separation_m) {
       m.min_separation_m = sep;
       m.min_separation_time_s = t_s;
@@ -197,11 +195,16 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     json line;
     line["t"] = double(clock.now_us()) * 1e-6;
     json agents = json::array();
+    // Of the states this line logs: the first line comes before any physics
+    // step, when the metrics have seen none.
+    double ego[6] = {}, separation_m = 1e30;
     for (int a = 0; a < driver.agents(); ++a) {
       double x[6];
       int dim = 0;
       driver.truth(a, x, dim);
       agents.push_back(std::vector<double>(x, x + dim));
+      if (a == 0) std::copy(x, x + 6, ego);
+      if (a > 0) separation_m = std::min(separation_m, std::hypot(x[0] - ego[0], x[1] - ego[1]));
     }
     line["agents"] = agents;
     const hal::Command& cmd = driver.last_command();
@@ -221,7 +224,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       for (const char* key : {"solve_ms", "iterations", "status", "stop", "max_violation"})
         line[key] = nullptr;
     }
-    line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
+    line["separation_m"] = separation_m;
     log << line.dump() << '\n';
     if (!o.quiet && (c + 1) % 10 == 0) {
       // On a terminal one line, rewritten; into a file or a pipe, a line each.

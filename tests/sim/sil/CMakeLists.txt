@@ -125,6 +125,7 @@ foreach(run cooperative:0 cooperative:0.5 cooperative:1 distracted:0 distracted:
     "${sil} ${crossing} --behavior ${b} --seed 1 --t-adv ${t} --out ${runs}/intersection-${b}-${t}"
     "${check} expect ${runs}/intersection-${b}-${t} collision eq false"
     "${check} solves ${runs}/intersection-${b}-${t}"
+    "${check} separation ${runs}/intersection-${b}-${t}"
     "${check} finite ${runs}/intersection-${b}-${t}")
 endforeach()
 
@@ -155,6 +156,7 @@ sil_test(sil-injected-faults-are-rejected
   "${check} expect ${runs}/faults collision eq false"
   "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
   "${check} solves ${runs}/faults"
+  "${check} separation ${runs}/faults"
   "${check} finite ${runs}/faults")
 
 # Scenario files: the checked-in oncoming file, at its own t_adv_s, runs
@@ -185,7 +187,8 @@ sil_test(sil-scenario-file-dt-is-not-the-cycle
   "${edit} ${scenarios}/oncoming.json ${runs}/dt-0.05.json 'dt_s=0.05'"
   "${sil} --scenario-file ${runs}/dt-0.05.json --t-adv 0 --duration 1 ${quiet} --out ${runs}/file-dt-0.05"
   "${check} expect ${runs}/file-dt-0.05 cycles eq 10"
-  "${check} finite ${runs}/file-dt-0.05")
+  "${check} finite ${runs}/file-dt-0.05"
+  "${check} separation ${runs}/file-dt-0.05")
 endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.

@@ -6,6 +6,8 @@
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
   check_sil.py finite RUN               every logged state and command is finite
+  check_sil.py separation RUN           each line's separation_m is its ego's distance to the
+                                        nearest other agent it logs (the first line's too)
   check_sil.py solves RUN               each cycle solved unless it started in SAFE_STOP or its
                                         input was rejected; the summary counts each solve once
   check_sil.py campaign DIR RUNS        DIR/campaign.json holds RUNS runs and in none did the ego
@@ -68,6 +70,15 @@ def main(argv):
             if not all(math.isfinite(v) for v in values):
                 sys.exit(f"non-finite value at line {i + 1}: {r}")
         print("all finite")
+        return
+    if len(argv) == 3 and argv[1] == "separation":
+        for i, r in enumerate(load_log(argv[2])):
+            ego, others = r["agents"][0], r["agents"][1:]
+            want = min(math.hypot(a[0] - ego[0], a[1] - ego[1]) for a in others)
+            if not math.isclose(r["separation_m"], want, rel_tol=1e-12, abs_tol=1e-12):
+                sys.exit(f"line {i + 1} (t = {r['t']} s): separation_m {r['separation_m']},"
+                         f" its agents are {want} m apart")
+        print("every line's separation is its agents'")
         return
     if len(argv) == 3 and argv[1] == "solves":
         rows = [json.loads(line) for line in open(f"{argv[2]}/log.jsonl")]
