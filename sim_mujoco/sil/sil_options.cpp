@@ -1,9 +1,12 @@
 #include "sim_mujoco/sil/sil_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+
+#include "firmware/loop_config.hpp"
 
 namespace vigil::sim {
 namespace {
@@ -94,7 +97,15 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.seed = std::uint64_t(v);
       o.sensors.seed = o.seed;
     } else if (flag == "--duration") {
-      if (!number(value, 0.1, 600, v)) return need("seconds in [0.1, 600]");
+      // Whole cycles: a run ends where a cycle would start.
+      const double cycle_s = double(firmware::LoopConfig{}.replan_period_us) * 1e-6;
+      if (!number(value, cycle_s, 600, v) ||
+          std::fabs(v / cycle_s - std::round(v / cycle_s)) > 1e-9) {
+        char what[96];
+        std::snprintf(what, sizeof what, "seconds in [%g, 600], a whole number of %g s cycles",
+                      cycle_s, cycle_s);
+        return need(what);
+      }
       o.duration_s = v;
     } else if (flag == "--domain") {
       if (!number(value, 0, 4e9, v) || v != std::floor(v))

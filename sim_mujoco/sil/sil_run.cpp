@@ -122,7 +122,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   LockstepClock clock(driver, &stopwatch, o.compute_scale);
   SimStates states(driver, o.sensors);
   SimActuator actuator(driver);
-  const int cycles = int(std::lround(o.duration_s * 1e6 / double(cfg.replan_period_us)));
+  // INIT's cycle, which in lockstep takes no simulated time, and then one a
+  // replan period for --duration (a whole number of them, sil_options.cpp).
+  const int cycles = 1 + int(std::lround(o.duration_s * 1e6 / double(cfg.replan_period_us)));
   RecordingTelemetry telemetry(std::size_t(cycles) + 8, 4096);
   hal::dds::TelemetryLink link;
   if (o.telemetry && !link.open("vigil-sil", o.domain)) return 2;
@@ -226,7 +228,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     }
     line["separation_m"] = separation_m;
     log << line.dump() << '\n';
-    if (!o.quiet && (c + 1) % 10 == 0) {
+    if (!o.quiet && c > 0 && c % 10 == 0) {  // every 10 cycles (1 s) after INIT's
       // On a terminal one line, rewritten; into a file or a pipe, a line each.
       char solve[16] = "none";
       if (solved) std::snprintf(solve, sizeof solve, "%.2f ms", loop.last_solve_us() * 1e-3);
@@ -237,6 +239,10 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       std::fflush(stderr);
     }
   }
+  // A cycle serves its command ticks up to the next cycle's start; the last
+  // tick's command holds for its period, to the end of the last cycle (in
+  // lockstep --duration).
+  clock.sleep_until_us(driver.last_command().stamp_us + cfg.command_period_us);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   link.close(loop.counters());
   const double wall_s =
@@ -252,6 +258,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["compute_scale"] = o.compute_scale;
   summary["seed"] = o.seed;
   summary["duration_s"] = o.duration_s;
+  summary["simulated_s"] = double(driver.time_us()) / 1e6;  // the world's time at the end
   summary["collision"] = m.collision;
   summary["collision_time_s"] = m.collision_time_s;
   summary["ego_speed_at_collision_m_s"] = m.ego_speed_at_collision_m_s;

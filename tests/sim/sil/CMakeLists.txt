@@ -136,11 +136,12 @@ endforeach()
 # and the loop goes on with its best plans and fallbacks. At 100 x it was a
 # draw of the machine's speed: in a fast spell (re-solves of 0.52 ms) all
 # 60 solves met the deadline (CI of b177e00). Wall-time dependent, so only
-# what any load keeps true is asserted.
+# what any load keeps true is asserted. In lockstep INIT's solve and the
+# 60 cycles' all converge.
 sil_test(sil-paced-clock-makes-deadlines-fall
   "${sil} --behavior cooperative --t-adv 0 --duration 6 ${quiet} --out ${runs}/lockstep-6s"
   "${check} expect ${runs}/lockstep-6s overruns eq 0"
-  "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 60"
+  "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 61"
   "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 1000 ${quiet} --out ${runs}/paced-6s"
   "${check} expect ${runs}/paced-6s overruns ge 1"
   "${check} expect ${runs}/paced-6s solve_stops.deadline ge 1"
@@ -162,13 +163,16 @@ sil_test(sil-injected-faults-are-rejected
 # Scenario files: the checked-in oncoming file, at its own t_adv_s, runs
 # exactly like the built-in oncoming scenario, and an edited file (the
 # oncoming car 10 m further away, its lane 1.5 m further out) changes the
-# run. 2 s runs; the edited pair at T_adv = 0, where solves are quick.
+# run. 2 s runs (INIT's cycle, no simulated time, and 20 of 100 ms; the
+# world runs the whole 2 s); the edited pair at T_adv = 0, where solves are
+# quick.
 set(scenarios ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios)
 set(short "--behavior distracted --seed 1 --duration 2 ${quiet}")
 sil_test(sil-scenario-file-runs-like-the-builtin
   "rm -rf ${runs}/file-oncoming"
   "${sil} --scenario-file ${scenarios}/oncoming.json ${short} --out ${runs}/file-oncoming"
-  "${check} expect ${runs}/file-oncoming cycles eq 20"
+  "${check} expect ${runs}/file-oncoming cycles eq 21"
+  "${check} expect ${runs}/file-oncoming simulated_s eq 2.0"
   "${check} expect ${runs}/file-oncoming scenario_file in ${scenarios}/oncoming.json"
   "${check} expect ${runs}/file-oncoming t_adv_s eq 2.5"
   "${sil} --scenario oncoming --t-adv 2.5 ${short} --out ${runs}/builtin-oncoming"
@@ -181,12 +185,13 @@ sil_test(sil-edited-scenario-file-changes-the-run
   "${check} expect ${runs}/file-edited lanes.1.0.0 eq -3.0"
   "${check} differ ${runs}/file-edited ${runs}/builtin-unedited")
 # A cycle is the loop's 100 ms replan period whatever the file's dt_s: at
-# 0.05 s, two planner steps a cycle, 1 s is 10 cycles (not 20).
+# 0.05 s, two planner steps a cycle, 1 s is INIT's and 10 cycles (not 20).
 sil_test(sil-scenario-file-dt-is-not-the-cycle
   "mkdir -p ${runs}"
   "${edit} ${scenarios}/oncoming.json ${runs}/dt-0.05.json 'dt_s=0.05'"
   "${sil} --scenario-file ${runs}/dt-0.05.json --t-adv 0 --duration 1 ${quiet} --out ${runs}/file-dt-0.05"
-  "${check} expect ${runs}/file-dt-0.05 cycles eq 10"
+  "${check} expect ${runs}/file-dt-0.05 cycles eq 11"
+  "${check} expect ${runs}/file-dt-0.05 simulated_s eq 1.0"
   "${check} finite ${runs}/file-dt-0.05"
   "${check} separation ${runs}/file-dt-0.05")
 endif()
@@ -197,6 +202,7 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected 
              "--behavior replay|needs --replay FILE.csv"
              "--t-adv 20|expected seconds in \\[0, 15\\]"
              "--compute-scale 0|expected a factor in \\[0.01, 1000\\]"
+             "--duration 0.15|expected seconds in \\[0.1, 600\\], a whole number of 0.1 s cycles"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
