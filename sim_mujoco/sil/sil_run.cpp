@@ -175,7 +175,13 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
                  firmware::to_string(loop.config_error()));
     return 2;
   }
-  std::filesystem::create_directories(o.out_dir);
+  std::error_code made;
+  std::filesystem::create_directories(o.out_dir, made);
+  if (made) {
+    std::fprintf(stderr, "vigil-sil: cannot create the output folder %s: %s\n", o.out_dir.c_str(),
+                 made.message().c_str());
+    return 2;
+  }
   std::ofstream log(o.out_dir + "/log.jsonl");
   if (!log) {
     std::fprintf(stderr, "vigil-sil: cannot write %s/log.jsonl\n", o.out_dir.c_str());
@@ -245,6 +251,10 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   clock.sleep_until_us(driver.last_command().stamp_us + cfg.command_period_us);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   link.close(loop.counters());
+  if (!log.flush()) {  // a full disk shows here, not at the first line
+    std::fprintf(stderr, "vigil-sil: cannot write %s/log.jsonl\n", o.out_dir.c_str());
+    return 2;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   double ego_end[6];
@@ -304,7 +314,11 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["sensor_nan_reads"] = states.nan_reads();
   summary["wall_time_s"] = wall_s;
   summary["cycles"] = k.cycles;
-  std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << '\n';
+  std::ofstream summary_file(o.out_dir + "/summary.json");
+  if (!(summary_file << summary.dump(2) << '\n') || !summary_file.flush()) {
+    std::fprintf(stderr, "vigil-sil: cannot write %s/summary.json\n", o.out_dir.c_str());
+    return 2;
+  }
   if (!o.quiet)
     std::printf(
         "vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "

@@ -231,6 +231,11 @@ sil_test(sil-rejects-dt-that-does-not-divide-the-replan-period
   "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/dt-0.2.json 'dt_s=0.2'"
   "${expect_failure} --status 2 'scenario file .*/dt-0.2.json: dt_s 0.2 s does not divide the loop.s replan period of 0.1 s' ${sil} --scenario-file ${runs}/dt-0.2.json ${quiet} --out ${runs}/bad-dt"
   "test ! -e ${runs}/bad-dt")
+# An output folder that cannot be made (a file stands in its path).
+sil_test(sil-rejects-out-under-a-file
+  "mkdir -p ${runs}"
+  "touch ${runs}/a-file"
+  "${expect_failure} --status 2 'cannot create the output folder .*/a-file/sub: ' ${sil} --duration 1 ${quiet} --out ${runs}/a-file/sub")
 sil_test(sil-rejects-missing-scenario-file
   "${expect_failure} --status 2 'scenario file /nonexistent.json: cannot open the file' ${sil} --scenario-file /nonexistent.json ${quiet} --out ${runs}/bad-missing")
 sil_test(sil-rejects-scenario-and-scenario-file
