@@ -1,5 +1,6 @@
 #include "sim_mujoco/sil/sil_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,12 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
     out.push_back(v);
   }
   return !out.empty();
+}
+
+template <typename T>
+bool has_repeats(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  return std::adjacent_find(v.begin(), v.end()) != v.end();
 }
 
 }  // namespace
@@ -135,8 +142,9 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.sensors.nan_from_s = w[0];
       o.sensors.nan_until_s = w[1];
     } else if (flag == "--t-adv-list") {
-      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv))
-        return need("comma-separated seconds in [0, 15]");
+      // Each once: two runs of one T_adv, behaviour and seed would share a folder.
+      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv) || has_repeats(o.campaign_t_adv))
+        return need("comma-separated seconds in [0, 15], each once");
     } else if (flag == "--behaviors" || flag == "--behaviours") {
       o.campaign_behaviours.clear();
       std::stringstream in(value);
@@ -146,7 +154,8 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
         if (!parse_behaviour(item, b)) return need("comma-separated behaviours");
         o.campaign_behaviours.push_back(b);
       }
-      if (o.campaign_behaviours.empty()) return need("comma-separated behaviours");
+      if (o.campaign_behaviours.empty() || has_repeats(o.campaign_behaviours))
+        return need("comma-separated behaviours, each once");
     } else if (flag == "--seeds") {
       if (!number(value, 1, 10000, v) || v != std::floor(v))
         return need("a whole number in [1, 10000]");
@@ -166,6 +175,11 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
   }
   if (scenario_given && !o.scenario_file.empty()) {
     error = "give --scenario NAME or --scenario-file FILE.json, not both";
+    return false;
+  }
+  if (o.campaign && (o.telemetry || o.domain >= 0)) {
+    // Its runs are children running at once; one link each would interleave.
+    error = "--telemetry and --domain are for one run, not --campaign";
     return false;
   }
   if (o.behaviour == Behaviour::replay && o.replay_file.empty() && !o.campaign) {

@@ -197,12 +197,17 @@ sil_test(sil-scenario-file-dt-is-not-the-cycle
 endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
+# A campaign's are one short run each, should it start.
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
 foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected .*replay or yielding"
              "--behavior replay|needs --replay FILE.csv"
              "--t-adv 20|expected seconds in \\[0, 15\\]"
              "--compute-scale 0|expected a factor in \\[0.01, 1000\\]"
              "--duration 0.15|expected seconds in \\[0.1, 600\\], a whole number of 0.1 s cycles"
+             "--campaign --seeds 1 --duration 0.1 --behaviors cooperative --t-adv-list 0,1,1.0|expected comma-separated seconds in \\[0, 15\\], each once"
+             "--campaign --seeds 1 --duration 0.1 --t-adv-list 0 --behaviors cooperative,cooperative|expected comma-separated behaviours, each once"
+             "--campaign --seeds 1 --duration 0.1 --telemetry|--telemetry and --domain are for one run, not --campaign"
+             "--campaign --seeds 1 --duration 0.1 --domain 3|--telemetry and --domain are for one run, not --campaign"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
