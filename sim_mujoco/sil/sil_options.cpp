@@ -50,7 +50,11 @@ const char* sil_usage() {
          "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list "
          "0,1,2.5,4]\n"
          "                [--behaviors distracted,aggressive]\n"
-         "                [--seeds 20] [--duration S] [--jobs N] --out DIR\n"
+         "                [--seeds 20] [--duration S] [--jobs N] [--replay FILE.csv] [--noise-m "
+         "M]\n"
+         "                [--latency-s S] [--dropout-rate P] [--nan-window A,B] [--compute-scale "
+         "F] "
+         "--out DIR\n"
          "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
          "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR.\n";
 }

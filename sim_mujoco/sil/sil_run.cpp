@@ -68,24 +68,34 @@ planner::Polyline<double> in_double(const Lane& in) {
   return lane;
 }
 
+// A cycle is one replan period whatever the game's step, and the warm start
+// moves on by whole steps: a file's dt_s must divide the period. The loop
+// refuses it too, but without naming the file or dt_s.
+std::string dt_problem(double dt_s) {
+  const firmware::LoopConfig cfg{};
+  if (firmware::check(cfg, dt_s) != firmware::ConfigError::command_not_divisor ||
+      cfg.replan_period_us % cfg.command_period_us != 0)
+    return "";
+  char why[160];
+  std::snprintf(why, sizeof why,
+                "dt_s %g s does not divide the loop's replan period of %g s (a cycle must be a "
+                "whole number of planner steps)",
+                dt_s, double(cfg.replan_period_us) * 1e-6);
+  return why;
+}
+
+// The file's game at T_adv t_adv_s as the loop will run it; empty or why not.
+template <typename Spec>
+std::string to_run_spec(const tools::Scenario& file, double t_adv_s, Spec& spec) {
+  std::string why = tools::to_game_spec(file, t_adv_s, spec);
+  return why.empty() ? dt_problem(double(spec.dt_s)) : why;
+}
+
 template <typename Spec>
 int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
         firmware::PlannerLoop<Spec>& loop) {
   using P = typename Spec::P;
   const firmware::LoopConfig cfg{};
-  // A cycle is one replan period whatever the game's step, and the warm start
-  // moves on by whole steps: a file's dt_s must divide the period. The loop
-  // refuses it too, but without naming the file or dt_s.
-  if (firmware::check(cfg, double(spec.dt_s)) == firmware::ConfigError::command_not_divisor &&
-      cfg.replan_period_us % cfg.command_period_us == 0) {
-    std::fprintf(stderr,
-                 "vigil-sil: %s%s: dt_s %g s does not divide the loop's replan period of %g s "
-                 "(a cycle must be a whole number of planner steps)\n",
-                 o.scenario_file.empty() ? "scenario " : "scenario file ",
-                 o.scenario_file.empty() ? o.scenario.c_str() : o.scenario_file.c_str(),
-                 double(spec.dt_s), double(cfg.replan_period_us) * 1e-6);
-    return 2;
-  }
   std::string error;
   std::unique_ptr<World> world = World::build(world_of(spec), models_dir, error);
   if (!world) {
@@ -321,7 +331,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   }
   if (!o.quiet)
     std::printf(
-        "vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "
+        "vigil-sil: %s %s T_adv=%g s seed=%llu: %s, min separation %.2f m, %s, "
         "%.1fx real time -> %s\n",
         o.scenario.c_str(), to_string(o.behaviour), o.t_adv_s, (unsigned long long)o.seed,
         m.collision ? "COLLISION" : "no collision", m.min_separation_m, hal::to_string(loop.mode()),
@@ -342,11 +352,11 @@ int run_file(const SilOptions& o, const std::string& models_dir) {
   if (!o.t_adv_given) run_options.t_adv_s = file.t_adv_s;
   if (why.empty() && file.game == "intersection") {
     planner::scenario::IntersectionSpec<double, 150> spec;
-    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    why = to_run_spec(file, run_options.t_adv_s, spec);
     if (why.empty()) return run(run_options, spec, models_dir, g_intersection);
   } else if (why.empty()) {
     planner::scenario::OncomingSpec<double, 150> spec;
-    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    why = to_run_spec(file, run_options.t_adv_s, spec);
     if (why.empty()) return run(run_options, spec, models_dir, g_oncoming);
   }
   std::fprintf(stderr, "vigil-sil: scenario file %s: %s\n", o.scenario_file.c_str(), why.c_str());
@@ -354,6 +364,29 @@ int run_file(const SilOptions& o, const std::string& models_dir) {
 }
 
 }  // namespace
+
+std::string check_run_inputs(const SilOptions& o) {
+  if (!o.scenario_file.empty()) {
+    tools::Scenario file;
+    std::string why = tools::read_scenario_file(o.scenario_file, file);
+    const double t_adv_s = o.t_adv_given ? o.t_adv_s : file.t_adv_s;
+    if (why.empty() && file.game == "intersection") {
+      planner::scenario::IntersectionSpec<double, 150> spec;
+      why = to_run_spec(file, t_adv_s, spec);
+    } else if (why.empty()) {
+      planner::scenario::OncomingSpec<double, 150> spec;
+      why = to_run_spec(file, t_adv_s, spec);
+    }
+    if (!why.empty()) return "scenario file " + o.scenario_file + ": " + why;
+  }
+  if (o.behaviour == Behaviour::replay) {
+    if (o.replay_file.empty()) return "--behavior replay needs --replay FILE.csv (lines t,x,y,v)";
+    std::vector<ReplaySample> replay;
+    std::string error;
+    if (!load_replay(o.replay_file, replay, error)) return error;
+  }
+  return "";
+}
 
 int run_sil(const SilOptions& o, const std::string& models_dir) {
   if (!o.scenario_file.empty()) return run_file(o, models_dir);

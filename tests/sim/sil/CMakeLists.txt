@@ -184,6 +184,19 @@ sil_test(sil-edited-scenario-file-changes-the-run
   "${sil} --scenario oncoming --t-adv 0 ${short} --out ${runs}/builtin-unedited"
   "${check} expect ${runs}/file-edited lanes.1.0.0 eq -3.0"
   "${check} differ ${runs}/file-edited ${runs}/builtin-unedited")
+# A small campaign: T_adv 0.1 and 0.15 get folders of their own and run at
+# exactly those values, and the sensor faults reach the runs.
+set(camp ${runs}/campaign-small)
+sil_test(sil-campaign-runs-what-it-is-given
+  "rm -rf ${camp}"
+  "${sil} --campaign --t-adv-list 0.1,0.15 --behaviors cooperative --seeds 1 --duration 0.2 --dropout-rate 0.5 --nan-window 0,0.05 ${quiet} --out ${camp} > ${camp}.table"
+  "${check} campaign ${camp} 2"
+  "${check} expect ${camp}/runs/cooperative_tadv0.1_seed1 t_adv_s eq 0.1"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 t_adv_s eq 0.15"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 sensor_dropouts gt 0"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 sensor_nan_reads gt 0"
+  "grep -q '^| cooperative | 0.15 | 1 |' ${camp}.table")
+
 # A cycle is the loop's 100 ms replan period whatever the file's dt_s: at
 # 0.05 s, two planner steps a cycle, 1 s is INIT's and 10 cycles (not 20).
 sil_test(sil-scenario-file-dt-is-not-the-cycle
@@ -208,6 +221,8 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected 
              "--campaign --seeds 1 --duration 0.1 --t-adv-list 0 --behaviors cooperative,cooperative|expected comma-separated behaviours, each once"
              "--campaign --seeds 1 --duration 0.1 --telemetry|--telemetry and --domain are for one run, not --campaign"
              "--campaign --seeds 1 --duration 0.1 --domain 3|--telemetry and --domain are for one run, not --campaign"
+             "--campaign --seeds 1 --duration 0.1 --behaviors replay|--campaign: --behavior replay needs --replay FILE.csv"
+             "--campaign --seeds 1 --duration 0.1 --scenario-file /nonexistent.json|--campaign: scenario file /nonexistent.json: cannot open the file"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
@@ -241,6 +256,22 @@ sil_test(sil-rejects-out-under-a-file
   "mkdir -p ${runs}"
   "touch ${runs}/a-file"
   "${expect_failure} --status 2 'cannot create the output folder .*/a-file/sub: ' ${sil} --duration 1 ${quiet} --out ${runs}/a-file/sub")
+# A campaign whose runs fail (here all: no models) says how each ended,
+# and an earlier campaign's summary.json in the same folder (a 0.1 s run's)
+# does not pass for a failed run's result.
+set(one_run "--campaign --t-adv-list 0 --behaviors cooperative --seeds 1 --duration 0.1 ${quiet}")
+set(stale ${runs}/campaign-stale/runs/cooperative_tadv0.0_seed1)
+sil_test(sil-campaign-leaves-out-failed-runs
+  "rm -rf ${runs}/campaign-stale"
+  "${sil} ${one_run} --out ${runs}/campaign-stale > /dev/null"
+  "test -e ${stale}/summary.json"
+  "${expect_failure} --status 1 'run .*/cooperative_tadv0.0_seed1 failed \\(exit 2\\)' ${sil} ${one_run} --models /nonexistent --out ${runs}/campaign-stale"
+  "${check} campaign ${runs}/campaign-stale 0"
+  "test ! -e ${stale}/summary.json")
+sil_test(sil-campaign-rejects-out-under-a-file
+  "mkdir -p ${runs}"
+  "touch ${runs}/a-file"
+  "${expect_failure} --status 2 'cannot create the output folder .*/a-file/sub/runs: ' ${sil} ${one_run} --out ${runs}/a-file/sub")
 sil_test(sil-rejects-missing-scenario-file
   "${expect_failure} --status 2 'scenario file /nonexistent.json: cannot open the file' ${sil} --scenario-file /nonexistent.json ${quiet} --out ${runs}/bad-missing")
 sil_test(sil-rejects-scenario-and-scenario-file

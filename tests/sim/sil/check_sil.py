@@ -109,10 +109,13 @@ def main(argv):
             print(f"collision: {r['behavior']} T_adv {r['t_adv_s']} s seed {r['seed']}"
                   f" at {r['collision_time_s']:.2f} s, the ego at"
                   f" {r['ego_speed_at_collision_m_s']:.2f} m/s")
-        closest = min(runs, key=lambda r: r["min_separation_m"])
-        print(f"{len(hit)} collisions in {len(runs)} runs, {len(moving)} with the ego moving;"
-              f" closest {closest['min_separation_m']:.2f} m"
-              f" ({closest['behavior']}, T_adv {closest['t_adv_s']} s, seed {closest['seed']})")
+        print(f"{len(hit)} collisions in {len(runs)} runs, {len(moving)} with the ego moving", end="")
+        if runs:
+            closest = min(runs, key=lambda r: r["min_separation_m"])
+            print(f"; closest {closest['min_separation_m']:.2f} m"
+                  f" ({closest['behavior']}, T_adv {closest['t_adv_s']} s, seed {closest['seed']})",
+                  end="")
+        print()
         if moving:
             sys.exit(1)
         return
