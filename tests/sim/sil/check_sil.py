@@ -5,7 +5,8 @@
   check_sil.py differ RUN_A RUN_B       logs of equal length whose agents' states differ
   check_sil.py expect RUN KEY OP VALUE  a summary.json field compared (eq ne le ge lt gt in;
                                         words, so a shell line needs no quoting)
-  check_sil.py finite RUN               every logged state and command is finite
+  check_sil.py finite RUN               every logged state and command is finite, and every
+                                        number in summary.json (where a NaN is written null)
   check_sil.py separation RUN           each line's separation_m is its ego's distance to the
                                         nearest other agent it logs (the first line's too)
   check_sil.py solves RUN               each cycle solved unless it started in SAFE_STOP or its
@@ -28,6 +29,17 @@ def load_log(run):
         r.pop("solve_ms", None)  # wall clock: the only field allowed to differ
         rows.append(r)
     return rows
+
+
+def non_finite(value, path=""):
+    """The paths in a JSON value holding null or a non-finite number."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return [path or "."]
+    if isinstance(value, dict):
+        return [p for k, v in value.items() for p in non_finite(v, f"{path}.{k}")]
+    if isinstance(value, list):
+        return [p for i, v in enumerate(value) for p in non_finite(v, f"{path}[{i}]")]
+    return []
 
 
 def main(argv):
@@ -67,8 +79,11 @@ def main(argv):
     if len(argv) == 3 and argv[1] == "finite":
         for i, r in enumerate(load_log(argv[2])):
             values = [v for a in r["agents"] for v in a] + r["command"]
-            if not all(math.isfinite(v) for v in values):
+            if not all(v is not None and math.isfinite(v) for v in values):
                 sys.exit(f"non-finite value at line {i + 1}: {r}")
+        bad = non_finite(json.load(open(f"{argv[2]}/summary.json")))
+        if bad:
+            sys.exit(f"summary.json: null or non-finite at {', '.join(bad)}")
         print("all finite")
         return
     if len(argv) == 3 and argv[1] == "separation":
