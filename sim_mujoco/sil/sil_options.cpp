@@ -1,9 +1,13 @@
 #include "sim_mujoco/sil/sil_options.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+
+#include "firmware/loop_config.hpp"
 
 namespace vigil::sim {
 namespace {
@@ -26,6 +30,12 @@ bool list_of_numbers(const std::string& text, double lo, double hi, std::vector<
   return !out.empty();
 }
 
+template <typename T>
+bool has_repeats(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  return std::adjacent_find(v.begin(), v.end()) != v.end();
+}
+
 }  // namespace
 
 const char* sil_usage() {
@@ -40,7 +50,11 @@ const char* sil_usage() {
          "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list "
          "0,1,2.5,4]\n"
          "                [--behaviors distracted,aggressive]\n"
-         "                [--seeds 20] [--duration S] [--jobs N] --out DIR\n"
+         "                [--seeds 20] [--duration S] [--jobs N] [--replay FILE.csv] [--noise-m "
+         "M]\n"
+         "                [--latency-s S] [--dropout-rate P] [--nan-window A,B] [--compute-scale "
+         "F] "
+         "--out DIR\n"
          "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
          "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR.\n";
 }
@@ -88,13 +102,21 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.t_adv_given = true;
     } else if (flag == "--behavior" || flag == "--behaviour") {
       if (!parse_behaviour(value, o.behaviour))
-        return need("cooperative, distracted, aggressive or replay");
+        return need("cooperative, distracted, aggressive, replay or yielding");
     } else if (flag == "--seed") {
       if (!number(value, 0, 1e15, v) || v != std::floor(v)) return need("a whole number >= 0");
       o.seed = std::uint64_t(v);
       o.sensors.seed = o.seed;
     } else if (flag == "--duration") {
-      if (!number(value, 0.1, 600, v)) return need("seconds in [0.1, 600]");
+      // Whole cycles: a run ends where a cycle would start.
+      const double cycle_s = double(firmware::LoopConfig{}.replan_period_us) * 1e-6;
+      if (!number(value, cycle_s, 600, v) ||
+          std::fabs(v / cycle_s - std::round(v / cycle_s)) > 1e-9) {
+        char what[96];
+        std::snprintf(what, sizeof what, "seconds in [%g, 600], a whole number of %g s cycles",
+                      cycle_s, cycle_s);
+        return need(what);
+      }
       o.duration_s = v;
     } else if (flag == "--domain") {
       if (!number(value, 0, 4e9, v) || v != std::floor(v))
@@ -124,8 +146,9 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.sensors.nan_from_s = w[0];
       o.sensors.nan_until_s = w[1];
     } else if (flag == "--t-adv-list") {
-      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv))
-        return need("comma-separated seconds in [0, 15]");
+      // Each once: two runs of one T_adv, behaviour and seed would share a folder.
+      if (!list_of_numbers(value, 0, 15, o.campaign_t_adv) || has_repeats(o.campaign_t_adv))
+        return need("comma-separated seconds in [0, 15], each once");
     } else if (flag == "--behaviors" || flag == "--behaviours") {
       o.campaign_behaviours.clear();
       std::stringstream in(value);
@@ -135,7 +158,8 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
         if (!parse_behaviour(item, b)) return need("comma-separated behaviours");
         o.campaign_behaviours.push_back(b);
       }
-      if (o.campaign_behaviours.empty()) return need("comma-separated behaviours");
+      if (o.campaign_behaviours.empty() || has_repeats(o.campaign_behaviours))
+        return need("comma-separated behaviours, each once");
     } else if (flag == "--seeds") {
       if (!number(value, 1, 10000, v) || v != std::floor(v))
         return need("a whole number in [1, 10000]");
@@ -155,6 +179,11 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
   }
   if (scenario_given && !o.scenario_file.empty()) {
     error = "give --scenario NAME or --scenario-file FILE.json, not both";
+    return false;
+  }
+  if (o.campaign && (o.telemetry || o.domain >= 0)) {
+    // Its runs are children running at once; one link each would interleave.
+    error = "--telemetry and --domain are for one run, not --campaign";
     return false;
   }
   if (o.behaviour == Behaviour::replay && o.replay_file.empty() && !o.campaign) {

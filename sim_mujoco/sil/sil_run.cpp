@@ -68,17 +68,34 @@ planner::Polyline<double> in_double(const Lane& in) {
   return lane;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::size_t(std::lround(p * double(v.size() - 1)));
-  return v[std::min(i, v.size() - 1)];
+// A cycle is one replan period whatever the game's step, and the warm start
+// moves on by whole steps: a file's dt_s must divide the period. The loop
+// refuses it too, but without naming the file or dt_s.
+std::string dt_problem(double dt_s) {
+  const firmware::LoopConfig cfg{};
+  if (firmware::check(cfg, dt_s) != firmware::ConfigError::command_not_divisor ||
+      cfg.replan_period_us % cfg.command_period_us != 0)
+    return "";
+  char why[160];
+  std::snprintf(why, sizeof why,
+                "dt_s %g s does not divide the loop's replan period of %g s (a cycle must be a "
+                "whole number of planner steps)",
+                dt_s, double(cfg.replan_period_us) * 1e-6);
+  return why;
+}
+
+// The file's game at T_adv t_adv_s as the loop will run it; empty or why not.
+template <typename Spec>
+std::string to_run_spec(const tools::Scenario& file, double t_adv_s, Spec& spec) {
+  std::string why = tools::to_game_spec(file, t_adv_s, spec);
+  return why.empty() ? dt_problem(double(spec.dt_s)) : why;
 }
 
 template <typename Spec>
 int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
         firmware::PlannerLoop<Spec>& loop) {
   using P = typename Spec::P;
+  const firmware::LoopConfig cfg{};
   std::string error;
   std::unique_ptr<World> world = World::build(world_of(spec), models_dir, error);
   if (!world) {
@@ -115,7 +132,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   LockstepClock clock(driver, &stopwatch, o.compute_scale);
   SimStates states(driver, o.sensors);
   SimActuator actuator(driver);
-  const int cycles = int(std::lround(o.duration_s / double(spec.dt_s)));
+  // INIT's cycle, which in lockstep takes no simulated time, and then one a
+  // replan period for --duration (a whole number of them, sil_options.cpp).
+  const int cycles = 1 + int(std::lround(o.duration_s * 1e6 / double(cfg.replan_period_us)));
   RecordingTelemetry telemetry(std::size_t(cycles) + 8, 4096);
   hal::dds::TelemetryLink link;
   if (o.telemetry && !link.open("vigil-sil", o.domain)) return 2;
@@ -128,8 +147,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   // Metrics at every physics step.
   const planner::Polyline<double> ego_lane = in_double(spec.lanes[0]);
   RunMetrics m;
-  m.separation_m.reserve(std::size_t(o.duration_s / world->model()->opt.timestep) + 16);
   const Footprint car;
+  // The simulated car's, which a scenario file's planned wheelbase need not be.
+  const double ego_wheelbase_m = world->wheelbase_m(0);
   double ego_speed_before_m_s = 0;  // at the previous physics step
   driver.add_observer([&] {
     double ego[6];
@@ -151,29 +171,27 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       }
     }
     ego_speed_before_m_s = ego[3];
-    m.separation_m.push_back(sep);
     if (sep < m.min_separation_m) {
       m.min_separation_m = sep;
       m.min_separation_time_s = t_s;
     }
-    const double lateral =
-        std::fabs(planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m);
-    m.max_lateral_offset_m = std::max(m.max_lateral_offset_m, lateral);
-    const bool out = lateral > ego_lane.half_width_m;
-    if (out && !m.out_of_lane) ++m.lane_departures;
-    m.out_of_lane = out;
-    m.peak_lateral_accel_m_s2 =
-        std::max(m.peak_lateral_accel_m_s2, std::fabs(ego[3] * ego[3] / 4.0 * std::tan(ego[4])));
-    m.peak_jerk_m_s3 = std::max(m.peak_jerk_m_s3, std::fabs(driver.last_command().jerk_m_s3));
+    record_ego_step(m, {planner::control::lane_error(ego_lane, ego[0], ego[1], ego[2]).lateral_m,
+                        ego_lane.half_width_m, ego[3], ego[4], ego_wheelbase_m,
+                        driver.last_command().jerk_m_s3});
   });
 
-  if (loop.init(hal, spec, firmware::LoopConfig{}) !=
-      firmware::PlannerLoop<Spec>::InitError::none) {
+  if (loop.init(hal, spec, cfg) != firmware::PlannerLoop<Spec>::InitError::none) {
     std::fprintf(stderr, "vigil-sil: the loop refused its configuration: %s\n",
                  firmware::to_string(loop.config_error()));
     return 2;
   }
-  std::filesystem::create_directories(o.out_dir);
+  std::error_code made;
+  std::filesystem::create_directories(o.out_dir, made);
+  if (made) {
+    std::fprintf(stderr, "vigil-sil: cannot create the output folder %s: %s\n", o.out_dir.c_str(),
+                 made.message().c_str());
+    return 2;
+  }
   std::ofstream log(o.out_dir + "/log.jsonl");
   if (!log) {
     std::fprintf(stderr, "vigil-sil: cannot write %s/log.jsonl\n", o.out_dir.c_str());
@@ -181,7 +199,6 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   }
   double ego0[6];
   world->car_state(0, ego0);
-  const double s_start = arc_length_m(ego_lane, ego0[0], ego0[1]);
   std::vector<double> solve_ms;
   json solve_stops = json::object();  // what ended the cycles' solves, by reason
   const auto wall_start = std::chrono::steady_clock::now();
@@ -196,11 +213,16 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
     json line;
     line["t"] = double(clock.now_us()) * 1e-6;
     json agents = json::array();
+    // Of the states this line logs: the first line comes before any physics
+    // step, when the metrics have seen none.
+    double ego[6] = {}, separation_m = 1e30;
     for (int a = 0; a < driver.agents(); ++a) {
       double x[6];
       int dim = 0;
       driver.truth(a, x, dim);
       agents.push_back(std::vector<double>(x, x + dim));
+      if (a == 0) std::copy(x, x + 6, ego);
+      if (a > 0) separation_m = std::min(separation_m, std::hypot(x[0] - ego[0], x[1] - ego[1]));
     }
     line["agents"] = agents;
     const hal::Command& cmd = driver.last_command();
@@ -220,9 +242,9 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       for (const char* key : {"solve_ms", "iterations", "status", "stop", "max_violation"})
         line[key] = nullptr;
     }
-    line["separation_m"] = m.separation_m.empty() ? 0.0 : m.separation_m.back();
+    line["separation_m"] = separation_m;
     log << line.dump() << '\n';
-    if (!o.quiet && (c + 1) % 10 == 0) {
+    if (!o.quiet && c > 0 && c % 10 == 0) {  // every 10 cycles (1 s) after INIT's
       // On a terminal one line, rewritten; into a file or a pipe, a line each.
       char solve[16] = "none";
       if (solved) std::snprintf(solve, sizeof solve, "%.2f ms", loop.last_solve_us() * 1e-3);
@@ -233,8 +255,16 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
       std::fflush(stderr);
     }
   }
+  // A cycle serves its command ticks up to the next cycle's start; the last
+  // tick's command holds for its period, to the end of the last cycle (in
+  // lockstep --duration).
+  clock.sleep_until_us(driver.last_command().stamp_us + cfg.command_period_us);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   link.close(loop.counters());
+  if (!log.flush()) {  // a full disk shows here, not at the first line
+    std::fprintf(stderr, "vigil-sil: cannot write %s/log.jsonl\n", o.out_dir.c_str());
+    return 2;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   double ego_end[6];
@@ -248,6 +278,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["compute_scale"] = o.compute_scale;
   summary["seed"] = o.seed;
   summary["duration_s"] = o.duration_s;
+  summary["simulated_s"] = double(driver.time_us()) / 1e6;  // the world's time at the end
   summary["collision"] = m.collision;
   summary["collision_time_s"] = m.collision_time_s;
   summary["ego_speed_at_collision_m_s"] = m.ego_speed_at_collision_m_s;
@@ -255,15 +286,15 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["min_separation_time_s"] = m.min_separation_time_s;
   summary["lane_departures"] = m.lane_departures;
   summary["max_lateral_offset_m"] = m.max_lateral_offset_m;
-  summary["progress_m"] = arc_length_m(ego_lane, ego_end[0], ego_end[1]) - s_start;
+  summary["progress_m"] = progress_m(ego_lane, ego0, ego_end);
   summary["peak_jerk_m_s3"] = m.peak_jerk_m_s3;
   summary["peak_lateral_accel_m_s2"] = m.peak_lateral_accel_m_s2;
   summary["solve_ms"] = {{"p50", percentile(solve_ms, 0.5)},
                          {"p99", percentile(solve_ms, 0.99)},
                          {"max", percentile(solve_ms, 1.0)}};
-  // Lockstep time stands still while the loop computes, so no solve meets
+  // Lockstep time stands still while the loop computes, so no solve misses
   // its deadline in SIL; what a real-time target would have overrun shows here.
-  const double budget_ms = double(firmware::LoopConfig{}.solve_budget_us) * 1e-3;
+  const double budget_ms = double(cfg.solve_budget_us) * 1e-3;
   summary["solves"] = solve_ms.size();
   summary["solves_over_budget"] =
       std::count_if(solve_ms.begin(), solve_ms.end(), [&](double v) { return v > budget_ms; });
@@ -295,10 +326,14 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["sensor_nan_reads"] = states.nan_reads();
   summary["wall_time_s"] = wall_s;
   summary["cycles"] = k.cycles;
-  std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << '\n';
+  std::ofstream summary_file(o.out_dir + "/summary.json");
+  if (!(summary_file << summary.dump(2) << '\n') || !summary_file.flush()) {
+    std::fprintf(stderr, "vigil-sil: cannot write %s/summary.json\n", o.out_dir.c_str());
+    return 2;
+  }
   if (!o.quiet)
     std::printf(
-        "vigil-sil: %s %s T_adv=%.1f s seed=%llu: %s, min separation %.2f m, %s, "
+        "vigil-sil: %s %s T_adv=%g s seed=%llu: %s, min separation %.2f m, %s, "
         "%.1fx real time -> %s\n",
         o.scenario.c_str(), to_string(o.behaviour), o.t_adv_s, (unsigned long long)o.seed,
         m.collision ? "COLLISION" : "no collision", m.min_separation_m, hal::to_string(loop.mode()),
@@ -319,11 +354,11 @@ int run_file(const SilOptions& o, const std::string& models_dir) {
   if (!o.t_adv_given) run_options.t_adv_s = file.t_adv_s;
   if (why.empty() && file.game == "intersection") {
     planner::scenario::IntersectionSpec<double, 150> spec;
-    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    why = to_run_spec(file, run_options.t_adv_s, spec);
     if (why.empty()) return run(run_options, spec, models_dir, g_intersection);
   } else if (why.empty()) {
     planner::scenario::OncomingSpec<double, 150> spec;
-    why = tools::to_game_spec(file, run_options.t_adv_s, spec);
+    why = to_run_spec(file, run_options.t_adv_s, spec);
     if (why.empty()) return run(run_options, spec, models_dir, g_oncoming);
   }
   std::fprintf(stderr, "vigil-sil: scenario file %s: %s\n", o.scenario_file.c_str(), why.c_str());
@@ -331,6 +366,29 @@ int run_file(const SilOptions& o, const std::string& models_dir) {
 }
 
 }  // namespace
+
+std::string check_run_inputs(const SilOptions& o) {
+  if (!o.scenario_file.empty()) {
+    tools::Scenario file;
+    std::string why = tools::read_scenario_file(o.scenario_file, file);
+    const double t_adv_s = o.t_adv_given ? o.t_adv_s : file.t_adv_s;
+    if (why.empty() && file.game == "intersection") {
+      planner::scenario::IntersectionSpec<double, 150> spec;
+      why = to_run_spec(file, t_adv_s, spec);
+    } else if (why.empty()) {
+      planner::scenario::OncomingSpec<double, 150> spec;
+      why = to_run_spec(file, t_adv_s, spec);
+    }
+    if (!why.empty()) return "scenario file " + o.scenario_file + ": " + why;
+  }
+  if (o.behaviour == Behaviour::replay) {
+    if (o.replay_file.empty()) return "--behavior replay needs --replay FILE.csv (lines t,x,y,v)";
+    std::vector<ReplaySample> replay;
+    std::string error;
+    if (!load_replay(o.replay_file, replay, error)) return error;
+  }
+  return "";
+}
 
 int run_sil(const SilOptions& o, const std::string& models_dir) {
   if (!o.scenario_file.empty()) return run_file(o, models_dir);

@@ -127,6 +127,7 @@ foreach(run cooperative:0 cooperative:0.5 cooperative:1 distracted:0 distracted:
     "${sil} ${crossing} --behavior ${b} --seed 1 --t-adv ${t} --out ${runs}/intersection-${b}-${t}"
     "${check} expect ${runs}/intersection-${b}-${t} collision eq false"
     "${check} solves ${runs}/intersection-${b}-${t}"
+    "${check} separation ${runs}/intersection-${b}-${t}"
     "${check} finite ${runs}/intersection-${b}-${t}")
 endforeach()
 
@@ -137,11 +138,12 @@ endforeach()
 # and the loop goes on with its best plans and fallbacks. At 100 x it was a
 # draw of the machine's speed: in a fast spell (re-solves of 0.52 ms) all
 # 60 solves met the deadline (CI of b177e00). Wall-time dependent, so only
-# what any load keeps true is asserted.
+# what any load keeps true is asserted. In lockstep INIT's solve and the
+# 60 cycles' all converge.
 sil_test(sil-paced-clock-makes-deadlines-fall
   "${sil} --behavior cooperative --t-adv 0 --duration 6 ${quiet} --out ${runs}/lockstep-6s"
   "${check} expect ${runs}/lockstep-6s overruns eq 0"
-  "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 60"
+  "${check} expect ${runs}/lockstep-6s solve_stops.converged eq 61"
   "${sil} --behavior cooperative --t-adv 0 --duration 6 --compute-scale 1000 ${quiet} --out ${runs}/paced-6s"
   "${check} expect ${runs}/paced-6s overruns ge 1"
   "${check} expect ${runs}/paced-6s solve_stops.deadline ge 1"
@@ -157,18 +159,22 @@ sil_test(sil-injected-faults-are-rejected
   "${check} expect ${runs}/faults collision eq false"
   "${check} expect ${runs}/faults final_mode in ACTIVE,DEGRADED,SAFE_STOP"
   "${check} solves ${runs}/faults"
+  "${check} separation ${runs}/faults"
   "${check} finite ${runs}/faults")
 
 # Scenario files: the checked-in oncoming file, at its own t_adv_s, runs
 # exactly like the built-in oncoming scenario, and an edited file (the
 # oncoming car 10 m further away, its lane 1.5 m further out) changes the
-# run. 2 s runs; the edited pair at T_adv = 0, where solves are quick.
+# run. 2 s runs (INIT's cycle, no simulated time, and 20 of 100 ms; the
+# world runs the whole 2 s); the edited pair at T_adv = 0, where solves are
+# quick.
 set(scenarios ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios)
 set(short "--behavior distracted --seed 1 --duration 2 ${quiet}")
 sil_test(sil-scenario-file-runs-like-the-builtin
   "rm -rf ${runs}/file-oncoming"
   "${sil} --scenario-file ${scenarios}/oncoming.json ${short} --out ${runs}/file-oncoming"
-  "${check} expect ${runs}/file-oncoming cycles eq 20"
+  "${check} expect ${runs}/file-oncoming cycles eq 21"
+  "${check} expect ${runs}/file-oncoming simulated_s eq 2.0"
   "${check} expect ${runs}/file-oncoming scenario_file in ${scenarios}/oncoming.json"
   "${check} expect ${runs}/file-oncoming t_adv_s eq 2.5"
   "${sil} --scenario oncoming --t-adv 2.5 ${short} --out ${runs}/builtin-oncoming"
@@ -180,14 +186,45 @@ sil_test(sil-edited-scenario-file-changes-the-run
   "${sil} --scenario oncoming --t-adv 0 ${short} --out ${runs}/builtin-unedited"
   "${check} expect ${runs}/file-edited lanes.1.0.0 eq -3.0"
   "${check} differ ${runs}/file-edited ${runs}/builtin-unedited")
+# A small campaign: T_adv 0.1 and 0.15 get folders of their own and run at
+# exactly those values, and the sensor faults reach the runs.
+set(camp ${runs}/campaign-small)
+sil_test(sil-campaign-runs-what-it-is-given
+  "rm -rf ${camp}"
+  "${sil} --campaign --t-adv-list 0.1,0.15 --behaviors cooperative --seeds 1 --duration 0.2 --dropout-rate 0.5 --nan-window 0,0.05 ${quiet} --out ${camp} > ${camp}.table"
+  "${check} campaign ${camp} 2"
+  "${check} expect ${camp}/runs/cooperative_tadv0.1_seed1 t_adv_s eq 0.1"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 t_adv_s eq 0.15"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 sensor_dropouts gt 0"
+  "${check} expect ${camp}/runs/cooperative_tadv0.15_seed1 sensor_nan_reads gt 0"
+  "grep -q '^| cooperative | 0.15 | 1 |' ${camp}.table")
+
+# A cycle is the loop's 100 ms replan period whatever the file's dt_s: at
+# 0.05 s, two planner steps a cycle, 1 s is INIT's and 10 cycles (not 20).
+sil_test(sil-scenario-file-dt-is-not-the-cycle
+  "mkdir -p ${runs}"
+  "${edit} ${scenarios}/oncoming.json ${runs}/dt-0.05.json 'dt_s=0.05'"
+  "${sil} --scenario-file ${runs}/dt-0.05.json --t-adv 0 --duration 1 ${quiet} --out ${runs}/file-dt-0.05"
+  "${check} expect ${runs}/file-dt-0.05 cycles eq 11"
+  "${check} expect ${runs}/file-dt-0.05 simulated_s eq 1.0"
+  "${check} finite ${runs}/file-dt-0.05"
+  "${check} separation ${runs}/file-dt-0.05")
 endif()
 
 # Bad command lines and a missing model folder: exit code 2 and a message.
+# A campaign's are one short run each, should it start.
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
-foreach(case "--behavior reckless|bad value 'reckless' for --behavior"
+foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected .*replay or yielding"
              "--behavior replay|needs --replay FILE.csv"
              "--t-adv 20|expected seconds in \\[0, 15\\]"
              "--compute-scale 0|expected a factor in \\[0.01, 1000\\]"
+             "--duration 0.15|expected seconds in \\[0.1, 600\\], a whole number of 0.1 s cycles"
+             "--campaign --seeds 1 --duration 0.1 --behaviors cooperative --t-adv-list 0,1,1.0|expected comma-separated seconds in \\[0, 15\\], each once"
+             "--campaign --seeds 1 --duration 0.1 --t-adv-list 0 --behaviors cooperative,cooperative|expected comma-separated behaviours, each once"
+             "--campaign --seeds 1 --duration 0.1 --telemetry|--telemetry and --domain are for one run, not --campaign"
+             "--campaign --seeds 1 --duration 0.1 --domain 3|--telemetry and --domain are for one run, not --campaign"
+             "--campaign --seeds 1 --duration 0.1 --behaviors replay|--campaign: --behavior replay needs --replay FILE.csv"
+             "--campaign --seeds 1 --duration 0.1 --scenario-file /nonexistent.json|--campaign: scenario file /nonexistent.json: cannot open the file"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
@@ -229,6 +266,34 @@ sil_test(sil-rejects-bad-scenario-file
   "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/bad-oncoming.json 'players.1.terms.0.weight>wieght'"
   "${expect_failure} --status 2 'scenario file .*: players\\[1\\]\\.terms\\[0\\]: unknown field \"wieght\"' ${sil} --scenario-file ${runs}/bad-oncoming.json ${quiet} --out ${runs}/bad-file"
   "test ! -e ${runs}/bad-file")
+# A dt_s that does not divide the 100 ms replan period: the file and dt_s named.
+sil_test(sil-rejects-dt-that-does-not-divide-the-replan-period
+  "rm -rf ${runs}/bad-dt"
+  "mkdir -p ${runs}"
+  "${edit} ${PROJECT_SOURCE_DIR}/sim_mujoco/scenarios/oncoming.json ${runs}/dt-0.2.json 'dt_s=0.2'"
+  "${expect_failure} --status 2 'scenario file .*/dt-0.2.json: dt_s 0.2 s does not divide the loop.s replan period of 0.1 s' ${sil} --scenario-file ${runs}/dt-0.2.json ${quiet} --out ${runs}/bad-dt"
+  "test ! -e ${runs}/bad-dt")
+# An output folder that cannot be made (a file stands in its path).
+sil_test(sil-rejects-out-under-a-file
+  "mkdir -p ${runs}"
+  "touch ${runs}/a-file"
+  "${expect_failure} --status 2 'cannot create the output folder .*/a-file/sub: ' ${sil} --duration 1 ${quiet} --out ${runs}/a-file/sub")
+# A campaign whose runs fail (here all: no models) says how each ended,
+# and an earlier campaign's summary.json in the same folder (a 0.1 s run's)
+# does not pass for a failed run's result.
+set(one_run "--campaign --t-adv-list 0 --behaviors cooperative --seeds 1 --duration 0.1 ${quiet}")
+set(stale ${runs}/campaign-stale/runs/cooperative_tadv0.0_seed1)
+sil_test(sil-campaign-leaves-out-failed-runs
+  "rm -rf ${runs}/campaign-stale"
+  "${sil} ${one_run} --out ${runs}/campaign-stale > /dev/null"
+  "test -e ${stale}/summary.json"
+  "${expect_failure} --status 1 'run .*/cooperative_tadv0.0_seed1 failed \\(exit 2\\)' ${sil} ${one_run} --models /nonexistent --out ${runs}/campaign-stale"
+  "${check} campaign ${runs}/campaign-stale 0"
+  "test ! -e ${stale}/summary.json")
+sil_test(sil-campaign-rejects-out-under-a-file
+  "mkdir -p ${runs}"
+  "touch ${runs}/a-file"
+  "${expect_failure} --status 2 'cannot create the output folder .*/a-file/sub/runs: ' ${sil} ${one_run} --out ${runs}/a-file/sub")
 sil_test(sil-rejects-missing-scenario-file
   "${expect_failure} --status 2 'scenario file /nonexistent.json: cannot open the file' ${sil} --scenario-file /nonexistent.json ${quiet} --out ${runs}/bad-missing")
 sil_test(sil-rejects-scenario-and-scenario-file
