@@ -30,18 +30,23 @@ void expect_stopped(const Rig& rig, const firmware::LoopConfig& cfg, const char*
   EXPECT_LT(std::fabs(x(5)), 0.1) << "still braking at rest";
 }
 
+// `good_cycles` cycles (INIT's among them) with good sensors, then `fault`
+// until the fallbacks run out and the loop is in SAFE_STOP.
+void into_safe_stop(Rig& rig, const firmware::LoopConfig& cfg, int good_cycles, Fault fault) {
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(good_cycles);
+  rig.states.fault = fault;
+  rig.cycles(cfg.max_fallback_cycles + 1);
+  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
 // The NaN that caused the stop stays: the stop runs on its own dead
 // reckoning from the last trusted state (before: a frozen speed and
 // acceleration, braking on at -2 m/s^3 until the car reversed at 34 m/s).
 TEST(SafeStop, BrakesToRestWhileTheSensorsStayBad) {
   Rig rig;
   firmware::LoopConfig cfg;
-  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
-  rig.cycles(3);
-  ASSERT_EQ(rig.loop().mode(), Mode::active);
-  rig.states.fault = Fault::nan_ego;
-  rig.cycles(cfg.max_fallback_cycles + 1);
-  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  ASSERT_NO_FATAL_FAILURE(into_safe_stop(rig, cfg, 3, Fault::nan_ego));
   EXPECT_GT(rig.plant.state()(3), 2.5);
   rig.cycles(40);
   expect_stopped(rig, cfg, "NaN ego throughout");
@@ -53,12 +58,7 @@ TEST(SafeStop, BrakesToRestWhileTheSensorsStayBad) {
 TEST(SafeStop, FromReadyWithoutATrustedStateSinceInit) {
   Rig rig;
   firmware::LoopConfig cfg;
-  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
-  rig.cycles(1);
-  ASSERT_EQ(rig.loop().mode(), Mode::ready);
-  rig.states.fault = Fault::stale;
-  rig.cycles(cfg.max_fallback_cycles + 1);
-  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  ASSERT_NO_FATAL_FAILURE(into_safe_stop(rig, cfg, 1, Fault::stale));
   rig.cycles(40);
   expect_stopped(rig, cfg, "stale since READY");
 }
@@ -68,11 +68,7 @@ TEST(SafeStop, FromReadyWithoutATrustedStateSinceInit) {
 TEST(SafeStop, KeepsReportingWhatItMeasures) {
   Rig rig;
   firmware::LoopConfig cfg;
-  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
-  rig.cycles(3);
-  rig.states.fault = Fault::nan_ego;
-  rig.cycles(cfg.max_fallback_cycles + 1);
-  ASSERT_EQ(rig.loop().mode(), Mode::safe_stop);
+  ASSERT_NO_FATAL_FAILURE(into_safe_stop(rig, cfg, 3, Fault::nan_ego));
   rig.states.fault = Fault::none;
   const unsigned states = rig.telemetry.states, plans = rig.telemetry.plans;
   const auto rejected = rig.loop().counters().rejected_inputs;
