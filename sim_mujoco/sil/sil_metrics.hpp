@@ -46,7 +46,7 @@ struct RunMetrics {
   // ego to the nearest agent: head-on, the bodies touch at about 8.6 m.
   double min_separation_m = 1e30;
   double min_separation_time_s = 0;
-  int lane_departures = 0;  // entries of the ego beyond its lane bound
+  int lane_departures = 0;  // entries of the ego's rear axle beyond its lane row's bound (d_lane)
   bool out_of_lane = false;
   double max_lateral_offset_m = 0;
   double peak_lateral_accel_m_s2 = 0;
