@@ -62,6 +62,9 @@ const char* sil_usage() {
 bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error, bool& help) {
   help = false;
   bool scenario_given = false;
+  // A campaign crosses its lists; one run takes one of each. A flag of the
+  // other kind would be ignored, so it is an error instead.
+  std::string one_run_flag, campaign_flag;
   for (int a = 1; a < argc; ++a) {
     const std::string flag = argv[a];
     const bool has = a + 1 < argc;
@@ -89,6 +92,11 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       continue;
     }
     if (!has) return need("a value");
+    if (flag == "--t-adv" || flag == "--behavior" || flag == "--behaviour" || flag == "--seed")
+      one_run_flag = flag;
+    if (flag == "--t-adv-list" || flag == "--behaviors" || flag == "--behaviours" ||
+        flag == "--seeds" || flag == "--jobs")
+      campaign_flag = flag;
     if (flag == "--scenario") {
       if (std::strcmp(value, "oncoming") != 0 && std::strcmp(value, "intersection") != 0)
         return need("oncoming or intersection");
@@ -179,6 +187,15 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
   }
   if (scenario_given && !o.scenario_file.empty()) {
     error = "give --scenario NAME or --scenario-file FILE.json, not both";
+    return false;
+  }
+  if (o.campaign && !one_run_flag.empty()) {
+    error =
+        one_run_flag + " is for one run; a campaign takes --t-adv-list, --behaviors and --seeds";
+    return false;
+  }
+  if (!o.campaign && !campaign_flag.empty()) {
+    error = campaign_flag + " is for --campaign";
     return false;
   }
   if (o.campaign && (o.telemetry || o.domain >= 0)) {

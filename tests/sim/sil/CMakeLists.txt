@@ -225,6 +225,10 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected 
              "--campaign --seeds 1 --duration 0.1 --domain 3|--telemetry and --domain are for one run, not --campaign"
              "--campaign --seeds 1 --duration 0.1 --behaviors replay|--campaign: --behavior replay needs --replay FILE.csv"
              "--campaign --seeds 1 --duration 0.1 --scenario-file /nonexistent.json|--campaign: scenario file /nonexistent.json: cannot open the file"
+             "--campaign --seeds 1 --duration 0.1 --t-adv 1|--t-adv is for one run; a campaign takes --t-adv-list, --behaviors and --seeds"
+             "--campaign --seeds 1 --duration 0.1 --seed 3|--seed is for one run"
+             "--seeds 3|--seeds is for --campaign"
+             "--jobs 2|--jobs is for --campaign"
              "--models /nonexistent|cannot build the MuJoCo world"
              "--replay /nonexistent.csv --behavior replay|cannot open replay file")
   string(REPLACE "|" ";" parts "${case}")
