@@ -3,6 +3,7 @@
 // Cortex-M7 (QEMU mps2-an500). Runs the oncoming game closed loop and
 // prints the same result line as vigil-firmware-host, which ctest compares.
 #include "firmware/targets/oncoming_run.hpp"
+#include "hal/baremetal/cmsdk_watchdog.hpp"
 #include "hal/baremetal/semihosting.hpp"
 #include "hal/baremetal/semihosting_console.hpp"
 #include "hal/baremetal/stack_usage.hpp"
@@ -38,13 +39,28 @@ Arguments arguments_from_command_line() {
   return out;
 }
 
+// The board's watchdog ends a run whose loop stops kicking it; the software
+// one measures the gaps for the last line.
+struct Watchdogs final : vigil::hal::Watchdog {
+  Watchdogs(const vigil::hal::Clock& clock, vigil::hal::Micros timeout_us)
+      : board(timeout_us), gaps(clock, timeout_us) {}
+  vigil::hal::baremetal::CmsdkWatchdog board;
+  vigil::hal::SoftwareWatchdog gaps;
+  void kick() override {
+    board.kick();
+    gaps.kick();
+  }
+};
+
 }  // namespace
 
 int main() {
   using namespace vigil;
   hal::baremetal::SysTickClock clock;
   hal::baremetal::SemihostingConsole console;
-  hal::SoftwareWatchdog watchdog(clock, 200000);
+  // Two replan periods: a cycle starts at most 100.6 ms after the last.
+  constexpr hal::Micros kWatchdogUs = 200000;
+  Watchdogs watchdog(clock, kWatchdogUs);
   hal::NullTelemetry telemetry;
   const Arguments args = arguments_from_command_line();
   firmware::RunOptions opt;
@@ -67,8 +83,10 @@ int main() {
   const int code = g_run.run(clock, watchdog, telemetry, console, opt, cfg);
   firmware::TextLine line;
   line.str("stack used ").integer(long(vigil_stack_used_bytes())).str(" of ");
-  line.integer(long(vigil_stack_size_bytes())).str(" B; watchdog kicks ").integer(watchdog.kicks());
-  line.str(" longest gap ").fixed(double(watchdog.longest_gap_us()) * 1e-3, 1).str(" ms");
+  line.integer(long(vigil_stack_size_bytes()))
+      .str(" B; watchdog kicks ")
+      .integer(watchdog.gaps.kicks());
+  line.str(" longest gap ").fixed(double(watchdog.gaps.longest_gap_us()) * 1e-3, 1).str(" ms");
   console.write(line.str("\n").c_str());
   return code;
 }

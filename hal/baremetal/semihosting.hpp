@@ -11,6 +11,10 @@ void write0(const char* text);
 // 32-bit SYS_EXIT can only say success or failure).
 [[noreturn]] void exit(int code);
 
+// The status of a run that a fault or the watchdog ended, after a line
+// starting "vigil: fault: ".
+constexpr int kFaultExitCode = 99;
+
 // SYS_GET_CMDLINE into `buffer` (NUL-terminated); the length, or -1 when
 // the host has none or it does not fit.
 int command_line(char* buffer, int capacity_bytes);

@@ -38,6 +38,23 @@ add_test(NAME vigil-m7-undefined-instruction-is-reported
   COMMAND ${expect_failure} --status 99 "vigil: fault: UsageFault .* pc=0x"
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-fault> undefined)
 
+# The hardware watchdog: a loop that stops kicking is ended by its NMI with
+# a line and exit code 99, after the kicks it did get; one that keeps
+# kicking never sees it.
+vigil_m7_image(vigil-m7-watchdog watchdog_main.cpp)
+add_test(NAME vigil-m7-watchdog-ends-a-hung-loop
+  COMMAND ${expect_failure} --status 99
+          "^vigil: fault: watchdog expired" ${CMAKE_CROSSCOMPILING_EMULATOR}
+          $<TARGET_FILE:vigil-m7-watchdog> hang)
+add_test(NAME vigil-m7-watchdog-kicked-never-fires
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
+set_tests_properties(vigil-m7-watchdog-kicked-never-fires PROPERTIES
+  PASS_REGULAR_EXPRESSION "never fired")
+# A watchdog that never fires leaves the hung image running: a short timeout
+# makes that a failure in seconds (it runs in 0.3 s).
+set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-kicked-never-fires
+  PROPERTIES LABELS target TIMEOUT 30)
+
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error
   vigil-m7-stack-overflow-is-reported vigil-m7-undefined-instruction-is-reported

@@ -34,7 +34,6 @@ namespace scs = vigil::hal::baremetal::scs;
 namespace semihosting = vigil::hal::baremetal::semihosting;
 
 constexpr std::uint32_t kStackPaint = 0x5AFEC0DE;
-constexpr int kFaultExitCode = 99;
 constexpr int kMaxArgs = 16;
 constexpr int kCommandLineBytes = 256;
 
@@ -169,7 +168,7 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   append(out, "\n");
   *out = '\0';
   semihosting::write0(line);
-  semihosting::exit(kFaultExitCode);
+  semihosting::exit(semihosting::kFaultExitCode);
 }
 
 // Every fault and unexpected exception: restart on the stack top, then
@@ -185,6 +184,7 @@ extern "C" [[gnu::naked]] void vigil_fault_entry() {
 }
 
 // Weak so a backend (hal/baremetal/systick_clock.cpp) replaces them.
+extern "C" void NMI_Handler() noexcept __attribute__((weak, alias("vigil_fault_entry")));
 extern "C" void SVC_Handler() noexcept __attribute__((weak, alias("vigil_fault_entry")));
 extern "C" void PendSV_Handler() noexcept __attribute__((weak, alias("vigil_fault_entry")));
 extern "C" void SysTick_Handler() noexcept __attribute__((weak, alias("vigil_fault_entry")));
@@ -201,7 +201,7 @@ constexpr int kVectors = 16 + 64;  // the core's exceptions, then device interru
 [[gnu::used, gnu::section(".isr_vector")]] const Handler kVectorTable[kVectors] = {
     reinterpret_cast<Handler>(__stack_top),
     Reset_Handler,
-    vigil_fault_entry,  // NMI
+    NMI_Handler,        // a fault unless a backend (the CMSDK watchdog) takes it
     vigil_fault_entry,  // HardFault
     vigil_fault_entry,  // MemManage
     vigil_fault_entry,  // BusFault

@@ -1,0 +1,62 @@
+#include "hal/baremetal/cmsdk_watchdog.hpp"
+
+#include "hal/baremetal/scs_registers.hpp"
+#include "hal/baremetal/semihosting.hpp"
+
+namespace vigil::hal::baremetal {
+namespace {
+
+// CMSDK APB watchdog registers (Arm DDI 0479, 3.9).
+constexpr std::uintptr_t kBase = 0x40008000;
+constexpr std::uintptr_t kLoad = kBase + 0x000;
+constexpr std::uintptr_t kControl = kBase + 0x008;
+constexpr std::uintptr_t kIntClr = kBase + 0x00C;
+constexpr std::uintptr_t kLock = kBase + 0xC00;
+constexpr std::uint32_t kControlIntEnable = 1u << 0;
+constexpr std::uint32_t kUnlockKey = 0x1ACCE551;
+
+// Every write goes between an unlock and a lock, so a stray store cannot
+// feed or stop the watchdog.
+template <typename Write>
+void unlocked(Write&& write) {
+  scs::reg(kLock) = kUnlockKey;
+  write();
+  scs::reg(kLock) = 0;
+}
+
+}  // namespace
+
+CmsdkWatchdog::CmsdkWatchdog(Micros timeout_us, std::uint32_t clock_hz)
+    : load_(std::uint32_t(std::uint64_t(clock_hz) * timeout_us / 1'000'000)) {
+  unlocked([] { scs::reg(kControl) = 0; });
+}
+
+void CmsdkWatchdog::kick() {
+  const bool first = kicks_++ == 0;
+  unlocked([&] {
+    if (first) {
+      scs::reg(kLoad) = load_;  // loads the counter too
+      scs::reg(kControl) = kControlIntEnable;
+    } else {
+      scs::reg(kIntClr) = 1;  // any write reloads the counter
+    }
+  });
+}
+
+}  // namespace vigil::hal::baremetal
+
+extern "C" [[noreturn, gnu::used]] void vigil_watchdog_expired() {
+  vigil::hal::baremetal::semihosting::write0(
+      "vigil: fault: watchdog expired (the loop stopped kicking it)\n");
+  vigil::hal::baremetal::semihosting::exit(vigil::hal::baremetal::semihosting::kFaultExitCode);
+}
+
+// Replaces start-up's weak NMI entry. Restarts on the stack top first, as
+// the fault entry does: the loop may have hung in a runaway recursion.
+extern "C" [[gnu::naked]] void NMI_Handler() {
+  asm volatile(
+      "ldr r0, =__stack_top\n"
+      "mov sp, r0\n"
+      "b vigil_watchdog_expired\n"
+      ".ltorg\n");
+}

@@ -1,0 +1,29 @@
+// The CMSDK watchdog on QEMU mps2-an500, chosen by the command line:
+//   hang  kick every 20 ms for 200 ms, then stop: the 50 ms watchdog's NMI
+//         must end the run ("watchdog expired", exit code 99)
+//   kick  kick every 20 ms for 1 s: it must never fire (exit code 0)
+#include <cstring>
+
+#include "hal/baremetal/cmsdk_watchdog.hpp"
+#include "hal/baremetal/semihosting.hpp"
+#include "hal/baremetal/systick_clock.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vigil::hal;
+  if (argc < 2) return 2;
+  const bool hang = std::strcmp(argv[1], "hang") == 0;
+  if (!hang && std::strcmp(argv[1], "kick") != 0) return 2;
+  baremetal::SysTickClock clock;
+  baremetal::CmsdkWatchdog watchdog(50000);
+  const Micros kick_for_us = hang ? 200000 : 1000000;
+  Micros t = clock.now_us();
+  const Micros end = t + kick_for_us;
+  for (; t < end; t += 20000) {
+    watchdog.kick();
+    clock.sleep_until_us(t + 20000);
+  }
+  baremetal::semihosting::write0(hang ? "watchdog: kicked for 200 ms, now hanging\n"
+                                      : "watchdog: kicked for 1 s, never fired\n");
+  if (!hang) return 0;
+  for (;;) asm volatile("" ::: "memory");  // a loop that never kicks
+}
