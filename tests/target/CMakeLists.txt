@@ -74,7 +74,7 @@ set_tests_properties(vigil-m7-firmware-matches-host PROPERTIES LABELS target TIM
 
 # Command ticks (10 ms) that fall inside a solve are served from the
 # solver's service calls every few steps of a sweep or rollout. Virtual time
-# counts instructions, so the lateness is the same on every run: 541 us at
+# counts instructions, so the lateness is the same on every run: 621 us at
 # most (before those calls, when only the polls between iterations served
 # them: 11.2 ms, and 58 ticks over a period late; 984 us before the final
 # cost pass and the loop's own rollouts called them). 1 ms is a tenth of
