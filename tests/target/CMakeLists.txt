@@ -62,7 +62,7 @@ set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-ga
 
 # The firmware image: the oncoming game closed loop for 60 cycles with a
 # 90 ms solve budget (the margin of the days when warm solves took up to
-# ~85 ms of virtual time here; 20.3 ms at most on 2026-12-23),
+# ~85 ms of virtual time here; 20.6 ms at most on 2026-12-23),
 # against the host build's run of the same configuration. Both run double
 # precision; their libm differ, so positions agree to 1e-3 m, not bitwise.
 set(VIGIL_HOST_REFERENCE ${PROJECT_SOURCE_DIR}/build/host-release/firmware-host-reference.txt
