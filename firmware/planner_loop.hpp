@@ -46,6 +46,7 @@ class PlannerLoop {
   using Scalar = typename P::Scalar;
   using Solver = planner::IlqSolver<Spec>;
   static constexpr int K = P::K;
+  static constexpr double kMaxTickGap_s = 0.1;  // what a tick carries the last command over
   static_assert(P::template Model<0>::kStates == 6, "the ego is a bicycle6 car");
 
   enum class InitError : std::uint8_t { none, config, spec };
@@ -172,7 +173,7 @@ class PlannerLoop {
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
     stopping_ = stop_side_chosen_ = commanded_ = false;
-    stop_steer_rad_ = stop_accel_m_s2_ = stop_lateral_m_ = 0.0;
+    stop_lateral_m_ = 0.0;
   }
 
   // The actuators' limits: a plan asking for more is clipped and counted.
@@ -385,9 +386,17 @@ class PlannerLoop {
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
     else
       ++counters_.tick_inputs_rejected;
-    // READY before its first plan: hold the steering angle and acceleration
-    // the car has, rather than command zeros it never asked for.
+    // Since the last command, as far as the loop can tell (after a slip,
+    // more than a period; bounded so one long gap cannot run the ramps off).
+    const double wheelbase_m = double(std::get<0>(spec_.models).wheelbase_m);
+    const double gap_s =
+        commanded_ ? std::min(double(t - last_command_.stamp_us) * 1e-6, kMaxTickGap_s) : 0.0;
+    // READY before its first plan writes zeros (issue 3's notes: what the
+    // car should be told then is open); without a measurement the car is
+    // taken to hold its steering and acceleration, as zero rates ask.
     hal::Command c;
+    if (!have_state && !plan_.valid && modes_.mode() != hal::Mode::safe_stop)
+      dead_reckon(last_ego_, last_ego_[4], last_ego_[5], gap_s, wheelbase_m);
     if (modes_.mode() != hal::Mode::safe_stop && plan_.valid) {
       typename P::State x_ref;
       if (reference_at(plan_, t, step_us_, x_ref)) {
@@ -408,28 +417,30 @@ class PlannerLoop {
       }
     }
     if (modes_.mode() == hal::Mode::safe_stop) {
-      const double dt_s = double(cfg_.command_period_us) * 1e-6;
-      // The stop takes over the steering angle measured (the knuckles
-      // report it directly) and the acceleration last commanded: a
-      // measured acceleration is a difference of speeds, too noisy to start
-      // a jerk-limited ramp from.
-      if (!stopping_) {
-        stop_steer_rad_ = last_ego_[4];
-        stop_accel_m_s2_ =
-            commanded_ ? last_command_.accel_m_s2 + last_command_.jerk_m_s3 * dt_s : last_ego_[5];
+      // The stop moves the steering angle and acceleration of its last
+      // command on by that command's rates over the time since. It takes
+      // over the steering angle measured (the knuckles report it directly)
+      // and the acceleration last commanded: a measured acceleration is a
+      // difference of speeds, too noisy to start a jerk-limited ramp from.
+      // Without a trusted measurement it carries its own state on the same
+      // way (dead_reckon).
+      double steer_rad = last_ego_[4], accel_m_s2 = last_ego_[5];
+      if (commanded_) {
+        accel_m_s2 = last_command_.accel_m_s2 + last_command_.jerk_m_s3 * gap_s;
+        if (stopping_) {
+          steer_rad = last_command_.steer_rad + last_command_.steer_rate_rad_s * gap_s;
+          if (!have_state)
+            dead_reckon(last_ego_, last_command_.steer_rad, last_command_.accel_m_s2, gap_s,
+                        wheelbase_m);
+        }
       }
       stopping_ = true;
       if (!stop_side_chosen_ && have_state) {
         stop_lateral_m_ = stop_side(z);
         stop_side_chosen_ = true;
       }
-      c = safe_stop_command(spec_.lanes[0], last_ego_, stop_steer_rad_, stop_accel_m_s2_,
-                            stop_lateral_m_, cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
-      stop_steer_rad_ += c.steer_rate_rad_s * dt_s;
-      stop_accel_m_s2_ += c.jerk_m_s3 * dt_s;
-      // The estimate for the next tick, which a trusted measurement replaces.
-      dead_reckon(last_ego_, c.steer_rad, c.accel_m_s2, dt_s,
-                  double(std::get<0>(spec_.models).wheelbase_m));
+      c = safe_stop_command(spec_.lanes[0], last_ego_, steer_rad, accel_m_s2, stop_lateral_m_,
+                            cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
     }
     c.stamp_us = t;
     hal_->actuator.write(c);
@@ -570,9 +581,7 @@ class PlannerLoop {
   double last_ego_[6] = {0, 0, 0, 0, 0, 0};
   hal::Command last_command_{};  // the last command written, if commanded_
   bool commanded_ = false;
-  bool stopping_ = false;        // SAFE_STOP's commands have begun
-  double stop_steer_rad_ = 0.0;  // the steering angle SAFE_STOP commands now
-  double stop_accel_m_s2_ = 0.0;  // ... and the acceleration
+  bool stopping_ = false;  // SAFE_STOP's commands have begun
   bool stop_side_chosen_ = false;
   double stop_lateral_m_ = 0.0;  // where across its lane SAFE_STOP stops (left +)
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);

@@ -31,26 +31,24 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   // ratio of the lateral loop near 0.7 at any speed (1.8 / (2 sqrt(0.4 L))).
   g.lateral_rad_per_m = 0.4;
   g.heading = 1.8;
-  // The braking ramps at the jerk limit and settles onto decel_max within
-  // about 0.1 s, not the keeper's 0.33 s: a stop is not a cruise.
-  g.accel = 10.0;
+  // The braking aims at -v / kStopTimeConstant_s, within +-decel_max: the
+  // full deceleration down to decel_max * kStopTimeConstant_s (0.75 m/s at
+  // 3 m/s^2), then easing off with the speed, so the car comes to rest as
+  // the acceleration reaches 0, and a car rolling back is pushed forward.
+  // One law from the first tick to standstill: nothing to switch between,
+  // so the jerk does not chatter at the release or at rest. With the
+  // acceleration tracked at g.accel = 4 / kStopTimeConstant_s the speed
+  // loop (s^2 + g.accel s + g.accel / kStopTimeConstant_s) is critically
+  // damped: the car does not roll back past 0.
+  constexpr double kStopTimeConstant_s = 0.25;
+  g.accel = 4.0 / kStopTimeConstant_s;
   planner::control::LaneError e = planner::control::lane_error(ego_lane, x[0], x[1], x[2]);
   e.lateral_m -= lateral_target_m;
   const double v = x[3], a = accel_m_s2;
   const planner::control::CarCommand steer =
       planner::control::keep_lane_car(e, v, steer_rad, a, v, g);
-  // Brake at -decel until the speed left equals what is lost while the
-  // deceleration is released at the jerk limit (a^2 / 2 j_max), then release,
-  // so the car stops as a reaches 0 instead of reversing. The margin covers
-  // a few command periods of measurement latency.
-  const double release_margin_s = 0.05;
-  double jerk;
-  if (v <= 0.0)
-    jerk = planner::control::clampd(-g.accel * a, jerk_max_m_s3);  // stopped: hold a at 0
-  else if (a < 0.0 && v <= a * a / (2.0 * jerk_max_m_s3) - a * release_margin_s)
-    jerk = jerk_max_m_s3;
-  else
-    jerk = planner::control::clampd(g.accel * (-decel_max_m_s2 - a), jerk_max_m_s3);
+  const double a_target = planner::control::clampd(-v / kStopTimeConstant_s, decel_max_m_s2);
+  const double jerk = planner::control::clampd(g.accel * (a_target - a), jerk_max_m_s3);
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;
   c.jerk_m_s3 = jerk;

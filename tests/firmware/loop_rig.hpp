@@ -81,7 +81,12 @@ class TeeActuator final : public hal::ActuatorSink {
     if (c.safe_stop) min_stop_accel = std::min(min_stop_accel, c.accel_m_s2);
     last = c;
     ++count;
-    inner_.write(c);
+    hal::Command applied = c;
+    if (bias_ticks > 0) {
+      applied.jerk_m_s3 += jerk_bias_m_s3;
+      --bias_ticks;
+    }
+    inner_.write(applied);
   }
   hal::Command last{};
   unsigned count = 0, safe_stop_count = 0;
@@ -89,6 +94,10 @@ class TeeActuator final : public hal::ActuatorSink {
   // Between consecutive SAFE_STOP commands, and their lowest acceleration
   // (m/s^2): what a controller tracking accel_m_s2 would brake with.
   double max_stop_accel_step = 0, min_stop_accel = 0;
+  // An actuator that adds jerk_bias_m_s3 to the next bias_ticks commands it
+  // passes on, unseen by the loop: a slope or a brake that bites late.
+  double jerk_bias_m_s3 = 0;
+  int bias_ticks = 0;
 
  private:
   hal::ActuatorSink& inner_;

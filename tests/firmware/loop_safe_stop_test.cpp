@@ -63,6 +63,27 @@ TEST(SafeStop, FromReadyWithoutATrustedStateSinceInit) {
   expect_stopped(rig, cfg, "stale since READY");
 }
 
+// An actuator that, unseen by the loop, takes 0.3 m/s^2 off every command
+// from the stop's start on (3 m/s^3 for 0.1 s into a plant that integrates
+// jerk): the stop, closed on the measured speed, holds the car within a few
+// cm/s of rest (before: the car rolled back to -2.7 m/s in 10 s and sped
+// up, every command saying a = 0).
+TEST(SafeStop, HoldsTheCarAgainstAnUnseenAccelerationOffset) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_NO_FATAL_FAILURE(into_safe_stop(rig, cfg, 3, Fault::nan_ego));
+  rig.states.fault = Fault::none;
+  rig.actuator.jerk_bias_m_s3 = -3.0;
+  rig.actuator.bias_ticks = 10;
+  rig.cycles(100);  // 10 s
+  const double v_10s = rig.plant.state()(3);
+  rig.cycles(50);
+  const double v_15s = rig.plant.state()(3);
+  EXPECT_GT(v_10s, -0.1) << "rolling back";
+  EXPECT_LT(std::fabs(v_15s), 0.1);
+  EXPECT_LE(std::fabs(v_15s), std::fabs(v_10s) + 1e-3) << "speeding up";
+}
+
 // With good sensors the stop keeps publishing states and the separation it
 // measures, and stops publishing the plan it abandoned.
 TEST(SafeStop, KeepsReportingWhatItMeasures) {

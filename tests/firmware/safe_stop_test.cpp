@@ -54,31 +54,42 @@ TEST(SafeStop, StoppedHoldsStill) {
   EXPECT_EQ(c.steer_rate_rad_s, 0.0);
 }
 
-// Commands fed back through dead_reckon, as the loop does without a trusted
-// measurement. From 8 m/s: 1.5 s of ramp at 2 m/s^3 to -3 m/s^2 (2.25 m/s
-// lost), braking, and 1.5 s of release (2.25 m/s): at rest after about
-// 4.2 s. The estimate neither reverses nor keeps braking once stopped.
-TEST(SafeStop, DeadReckonedStopEndsAtRestWithoutReversing) {
+// The stop against a car that does what it is told (v' = a, a' = jerk, no
+// clamp at 0, so a reversal would show), measured exactly each 10 ms tick.
+// From 8 m/s: 0.3 s of ramp at 10 m/s^3 to -3 m/s^2, braking to 0.75 m/s,
+// then easing off with the speed. At rest within 3.5 s, without rolling
+// back, and the jerk changes sign a few times, not on every tick.
+TEST(SafeStop, StopsAtRestWithoutReversingOrChattering) {
   double x[6] = {0.0, 0.0, 0.0, 8.0, 0.0, 0.0};
-  double steer = 0.0, accel = 0.0, min_accel = 0.0;
+  double accel = 0.0, min_v = 8.0, min_accel = 0.0, last_jerk = 0.0;
+  int sign_changes = 0;
   const double dt_s = 0.01;
   for (int k = 0; k < 600; ++k) {
-    const hal::Command c = safe_stop_command(northbound(), x, steer, accel, 0.0, 3.0, 2.0);
-    EXPECT_LE(std::fabs(c.jerk_m_s3), 2.0);
-    dead_reckon(x, c.steer_rad, c.accel_m_s2, dt_s, 4.0);
-    steer += c.steer_rate_rad_s * dt_s;
+    const hal::Command c = safe_stop_command(northbound(), x, 0.0, accel, 0.0, 3.0, 10.0);
+    EXPECT_LE(std::fabs(c.jerk_m_s3), 10.0);
+    if (c.jerk_m_s3 * last_jerk < 0 && std::fabs(c.jerk_m_s3) > 0.1) ++sign_changes;
+    if (std::fabs(c.jerk_m_s3) > 0.1) last_jerk = c.jerk_m_s3;
+    x[1] += x[3] * dt_s;
+    x[3] += accel * dt_s;
     accel += c.jerk_m_s3 * dt_s;
+    min_v = std::min(min_v, x[3]);
     min_accel = std::min(min_accel, accel);
-    EXPECT_GE(x[3], 0.0);
-    if (k == 450) {
-      EXPECT_LT(x[3], 1e-3) << "still moving after 4.5 s";
+    if (k == 350) {
+      EXPECT_LT(std::fabs(x[3]), 1e-2) << "still moving after 3.5 s";
     }
   }
   EXPECT_GE(min_accel, -3.0 - 1e-9);
   EXPECT_LT(min_accel, -2.99) << "never braked at its limit";
-  // At rest the command dithers by a tick of jerk (2 m/s^3 x 10 ms) about 0.
-  EXPECT_NEAR(accel, 0.0, 0.05) << "stopped, still braking";
-  EXPECT_NEAR(x[0], 0.0, 1e-9) << "drifted across its lane";
+  EXPECT_GT(min_v, -0.02) << "rolled back";
+  EXPECT_LT(std::fabs(x[3]), 1e-4);
+  EXPECT_LT(std::fabs(accel), 1e-3) << "stopped, still braking";
+  EXPECT_LE(sign_changes, 3) << "the jerk chatters";
+}
+
+// A measured roll-back is pushed forward, not held at a = 0.
+TEST(SafeStop, RollingBackIsPushedForward) {
+  const double x[6] = {0.0, 0.0, 0.0, -0.5, 0.0, 0.0};
+  EXPECT_GT(safe_stop_command(northbound(), x, 0.0, 0.0, 0.0, 3.0, 10.0).jerk_m_s3, 1.0);
 }
 
 TEST(SafeStop, DeadReckoningFollowsTheBicycle) {

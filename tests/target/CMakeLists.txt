@@ -46,14 +46,18 @@ add_test(NAME vigil-m7-watchdog-ends-a-hung-loop
   COMMAND ${expect_failure} --status 99
           "^vigil: fault: watchdog expired" ${CMAKE_CROSSCOMPILING_EMULATOR}
           $<TARGET_FILE:vigil-m7-watchdog> hang)
+# ... and only after the kicks stopped.
+add_test(NAME vigil-m7-watchdog-waits-for-the-kicks-to-stop
+  COMMAND ${expect_failure} --status 99 "^watchdog: kicked for 200 ms, now hanging"
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> hang)
 add_test(NAME vigil-m7-watchdog-kicked-never-fires
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
 set_tests_properties(vigil-m7-watchdog-kicked-never-fires PROPERTIES
-  PASS_REGULAR_EXPRESSION "never fired")
+  PASS_REGULAR_EXPRESSION "never fired" FAIL_REGULAR_EXPRESSION "fault")
 # A watchdog that never fires leaves the hung image running: a short timeout
 # makes that a failure in seconds (it runs in 0.3 s).
-set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-kicked-never-fires
-  PROPERTIES LABELS target TIMEOUT 30)
+set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-waits-for-the-kicks-to-stop
+  vigil-m7-watchdog-kicked-never-fires PROPERTIES LABELS target TIMEOUT 30)
 
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error
