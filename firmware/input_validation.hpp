@@ -22,15 +22,16 @@ struct Measured {
 template <typename P>
 std::optional<hal::RejectReason> to_game_state(const hal::VehicleStates& in, hal::Micros now_us,
                                                const LoopConfig& cfg, typename P::State& x0,
-                                               Measured& measured, hal::Micros age_from_us) {
+                                               Measured& measured, hal::Micros age_from_us,
+                                               int agents = P::N) {
   using Scalar = typename P::Scalar;
   using hal::RejectReason;
-  if (in.count < P::N) return RejectReason::agent_missing;
+  if (in.count < agents) return RejectReason::agent_missing;
   std::optional<RejectReason> why;
   hal::Micros oldest = now_us;
   planner::static_for<P::N>([&](auto I) {
     constexpr int i = I, oi = P::state_offset[i], ni = P::state_dim[i];
-    if (why) return;
+    if (why || i >= agents) return;
     const hal::AgentState& a = in.agent[i];
     if (!a.valid) return void(why = RejectReason::not_valid);
     if (a.dim != ni) return void(why = RejectReason::wrong_dim);

@@ -380,12 +380,17 @@ class PlannerLoop {
     hal::VehicleStates in;
     typename P::State z;
     Measured measured;
+    const bool read = hal_->states.read(in);
     const bool have_state =
-        hal_->states.read(in) && !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
-    if (have_state)
+        read && !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t);
+    if (!have_state) ++counters_.tick_inputs_rejected;
+    // The stop needs only the ego: a fault on another road user does not
+    // make it brake on dead reckoning.
+    const bool have_ego =
+        have_state || (read && modes_.mode() == hal::Mode::safe_stop &&
+                       !to_game_state<P>(in, hal_->clock.now_us(), cfg_, z, measured, t, 1));
+    if (have_ego)
       for (int s = 0; s < 6; ++s) last_ego_[s] = double(z(s));
-    else
-      ++counters_.tick_inputs_rejected;
     // Since the last command, as far as the loop can tell (after a slip,
     // more than a period; bounded so one long gap cannot run the ramps off).
     const double wheelbase_m = double(std::get<0>(spec_.models).wheelbase_m);
@@ -429,7 +434,7 @@ class PlannerLoop {
         accel_m_s2 = last_command_.accel_m_s2 + last_command_.jerk_m_s3 * gap_s;
         if (stopping_) {
           steer_rad = last_command_.steer_rad + last_command_.steer_rate_rad_s * gap_s;
-          if (!have_state)
+          if (!have_ego)
             dead_reckon(last_ego_, last_command_.steer_rad, last_command_.accel_m_s2, gap_s,
                         wheelbase_m);
         }

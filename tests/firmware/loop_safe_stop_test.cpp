@@ -84,6 +84,22 @@ TEST(SafeStop, HoldsTheCarAgainstAnUnseenAccelerationOffset) {
   EXPECT_LE(std::fabs(v_15s), std::fabs(v_10s) + 1e-3) << "speeding up";
 }
 
+// The other car goes missing from the measurements: the ego's own state is
+// still trusted, so the stop stays closed on it and holds against the same
+// unseen offset (on dead reckoning the car would roll back).
+TEST(SafeStop, AFaultOnAnotherRoadUserKeepsTheEgosMeasurement) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  ASSERT_NO_FATAL_FAILURE(into_safe_stop(rig, cfg, 3, Fault::nan_ego));
+  rig.states.fault = Fault::missing_agent;
+  rig.actuator.jerk_bias_m_s3 = -3.0;
+  rig.actuator.bias_ticks = 10;
+  const auto rejected = rig.loop().counters().tick_inputs_rejected;
+  rig.cycles(100);
+  EXPECT_EQ(rig.loop().counters().tick_inputs_rejected, rejected + 1000) << "ticks count it";
+  EXPECT_LT(std::fabs(rig.plant.state()(3)), 0.1) << "braked on dead reckoning";
+}
+
 // With good sensors the stop keeps publishing states and the separation it
 // measures, and stops publishing the plan it abandoned.
 TEST(SafeStop, KeepsReportingWhatItMeasures) {
