@@ -66,7 +66,7 @@ set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-ga
 
 # The firmware image: the oncoming game closed loop for 60 cycles with a
 # 90 ms solve budget (the margin of the days when warm solves took up to
-# ~85 ms of virtual time here; 20.6 ms at most on 2026-12-23),
+# ~85 ms of virtual time here; 20.3 ms at most on 2026-12-23),
 # against the host build's run of the same configuration. Both run double
 # precision; their libm differ, so positions agree to 1e-3 m, not bitwise.
 set(VIGIL_HOST_REFERENCE ${PROJECT_SOURCE_DIR}/build/host-release/firmware-host-reference.txt
@@ -78,7 +78,7 @@ set_tests_properties(vigil-m7-firmware-matches-host PROPERTIES LABELS target TIM
 
 # Command ticks (10 ms) that fall inside a solve are served from the
 # solver's service calls every few steps of a sweep or rollout. Virtual time
-# counts instructions, so the lateness is the same on every run: 621 us at
+# counts instructions, so the lateness is the same on every run: 508 us at
 # most (before those calls, when only the polls between iterations served
 # them: 11.2 ms, and 58 ticks over a period late; 984 us before the final
 # cost pass and the loop's own rollouts called them). 1 ms is a tenth of
