@@ -58,11 +58,11 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   return c;
 }
 
-// The ego's state one command period of dt_s on, under the steering angle
-// and acceleration commanded now (Euler on bicycle6): what the stop steers
-// and brakes by while no measurement is trusted, so that it neither brakes
-// forever on a frozen speed nor stops braking on a frozen one. The speed
-// ends at 0: brakes stop a car, they do not reverse it.
+// The ego's state dt_s on (the time since the last command), under the
+// steering angle and acceleration then commanded (Euler on bicycle6): what
+// the stop steers and brakes by while no measurement is trusted, so that it
+// neither brakes forever on a frozen speed nor stops braking on a frozen
+// one. The speed ends at 0: brakes stop a car, they do not reverse it.
 inline void dead_reckon(double (&x)[6], double steer_rad, double accel_m_s2, double dt_s,
                         double wheelbase_m) {
   const double v = x[3];
