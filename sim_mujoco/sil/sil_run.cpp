@@ -344,6 +344,24 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
 firmware::PlannerLoop<planner::scenario::OncomingSpec<double, 150>> g_oncoming;
 firmware::PlannerLoop<planner::scenario::IntersectionSpec<double, 150>> g_intersection;
 
+// The file's game, of the compiled ones, as the loop will run it at
+// t_adv_s, handed to use(spec, loop) with that game's loop object; empty,
+// or why the file cannot run.
+template <typename Use>
+std::string with_file_game(const tools::Scenario& file, double t_adv_s, Use&& use) {
+  std::string why;
+  if (file.game == "intersection") {
+    planner::scenario::IntersectionSpec<double, 150> spec;
+    why = to_run_spec(file, t_adv_s, spec);
+    if (why.empty()) use(spec, g_intersection);
+  } else {
+    planner::scenario::OncomingSpec<double, 150> spec;
+    why = to_run_spec(file, t_adv_s, spec);
+    if (why.empty()) use(spec, g_oncoming);
+  }
+  return why;
+}
+
 // A scenario file of one of the compiled games, checked before anything is
 // written; the file's t_adv_s holds unless --t-adv was given.
 int run_file(const SilOptions& o, const std::string& models_dir) {
@@ -352,15 +370,12 @@ int run_file(const SilOptions& o, const std::string& models_dir) {
   SilOptions run_options = o;
   run_options.scenario = file.game;
   if (!o.t_adv_given) run_options.t_adv_s = file.t_adv_s;
-  if (why.empty() && file.game == "intersection") {
-    planner::scenario::IntersectionSpec<double, 150> spec;
-    why = to_run_spec(file, run_options.t_adv_s, spec);
-    if (why.empty()) return run(run_options, spec, models_dir, g_intersection);
-  } else if (why.empty()) {
-    planner::scenario::OncomingSpec<double, 150> spec;
-    why = to_run_spec(file, run_options.t_adv_s, spec);
-    if (why.empty()) return run(run_options, spec, models_dir, g_oncoming);
-  }
+  int status = 2;
+  if (why.empty())
+    why = with_file_game(file, run_options.t_adv_s, [&](const auto& spec, auto& loop) {
+      status = run(run_options, spec, models_dir, loop);
+    });
+  if (why.empty()) return status;
   std::fprintf(stderr, "vigil-sil: scenario file %s: %s\n", o.scenario_file.c_str(), why.c_str());
   return 2;
 }
@@ -372,13 +387,7 @@ std::string check_run_inputs(const SilOptions& o) {
     tools::Scenario file;
     std::string why = tools::read_scenario_file(o.scenario_file, file);
     const double t_adv_s = o.t_adv_given ? o.t_adv_s : file.t_adv_s;
-    if (why.empty() && file.game == "intersection") {
-      planner::scenario::IntersectionSpec<double, 150> spec;
-      why = to_run_spec(file, t_adv_s, spec);
-    } else if (why.empty()) {
-      planner::scenario::OncomingSpec<double, 150> spec;
-      why = to_run_spec(file, t_adv_s, spec);
-    }
+    if (why.empty()) why = with_file_game(file, t_adv_s, [](const auto&, auto&) {});
     if (!why.empty()) return "scenario file " + o.scenario_file + ": " + why;
   }
   if (o.behaviour == Behaviour::replay) {
