@@ -307,10 +307,7 @@ void read_list(const Fields& f, const json& v, const char* key, const char* one,
 void check_lane_direction(const PlayerScenario& p, const std::string& pts_path,
                           const std::string& x0_path) {
   planner::Polyline<double> lane;
-  lane.count = int(p.lane_points_m.size());
-  for (int k = 0; k < lane.count; ++k)
-    lane.points[std::size_t(k)] << p.lane_points_m[std::size_t(k)][0],
-        p.lane_points_m[std::size_t(k)][1];
+  fill_lane_points(p.lane_points_m, lane);
   const auto near = planner::nearest_point(lane, Eigen::Vector2d(p.x0[0], p.x0[1]));
   // The normal is the segment's direction turned left: turn it back.
   const double along_x = near.normal(1), along_y = -near.normal(0);

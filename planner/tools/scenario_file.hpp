@@ -98,6 +98,17 @@ Scenario scenario_of(const Spec& spec, const char* game, double t_adv_s) {
   return s;
 }
 
+// A file lane's points into a compiled polyline of any scalar; the caller
+// keeps their number within the polyline's kMaxPoints.
+template <typename Lane>
+void fill_lane_points(const std::vector<std::array<double, 2>>& points_m, Lane& lane) {
+  using Scalar = typename Lane::Point::Scalar;
+  lane.count = int(points_m.size());
+  for (int k = 0; k < lane.count; ++k)
+    lane.points[std::size_t(k)] << Scalar(points_m[std::size_t(k)][0]),
+        Scalar(points_m[std::size_t(k)][1]);
+}
+
 // Why the planner's validate() rejected a game, in the file's terms.
 std::string explain_rejection(planner::InputError e, const Scenario& s, double t_adv_s, int steps);
 
@@ -136,9 +147,7 @@ std::string to_game_spec(const Scenario& s, double t_adv_s, Spec& spec) {
           "players[" + std::to_string(i) + "].lane.points_m: too many points for the compiled lane";
       return;
     }
-    lane.count = int(p.lane_points_m.size());
-    for (int k = 0; k < lane.count; ++k)
-      lane.points[k] << Scalar(p.lane_points_m[k][0]), Scalar(p.lane_points_m[k][1]);
+    fill_lane_points(p.lane_points_m, lane);
     lane.half_width_m = Scalar(p.lane_half_width_m);
     for (const auto& t : p.terms) {
       const planner::CostTerm<Scalar> term{t.kind,        t.phase,          std::int8_t(i), t.other,
