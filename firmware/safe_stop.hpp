@@ -12,7 +12,8 @@ namespace vigil::firmware {
 
 // steer_rad and accel_m_s2 are the steering angle and acceleration this
 // manoeuvre commands now: the last command's moved on by its rates (the
-// caller keeps them), the measured ones on the first tick. Steering toward
+// caller keeps them; on the first tick the measured angle and the last
+// plan command's acceleration). Steering toward
 // the lane from the measured angle instead would re-anchor every command on
 // a servo that lags it, and the wheels would barely move (the SIL car left
 // its lane by 2.6 m that way). The command carries accel_m_s2, not the
