@@ -8,6 +8,7 @@ add_test(NAME vigil-m7-smoke COMMAND vigil-m7-smoke)
 
 set(nm_gate ${PROJECT_SOURCE_DIR}/toolchain/check-no-heap.sh ${CMAKE_NM})
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+set(pc_in_function ${PROJECT_SOURCE_DIR}/tests/support/pc_in_function.sh ${CMAKE_NM})
 
 # The nm gate passes a clean image...
 add_test(NAME vigil-m7-nm-gate-passes-smoke COMMAND ${nm_gate} $<TARGET_FILE:vigil-m7-smoke>)
@@ -37,6 +38,12 @@ add_test(NAME vigil-m7-stack-overflow-is-reported
 add_test(NAME vigil-m7-undefined-instruction-is-reported
   COMMAND ${expect_failure} --status 99 "vigil: fault: UsageFault .* pc=0x"
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-fault> undefined)
+# The fault entry takes the frame from the stack EXC_RETURN names: a fault on
+# the process stack reports the pc stacked there.
+add_test(NAME vigil-m7-process-stack-fault-reports-its-pc
+  COMMAND ${pc_in_function} $<TARGET_FILE:vigil-m7-fault> undefined_on_process_stack
+          "^vigil: fault: UsageFault" ${CMAKE_CROSSCOMPILING_EMULATOR}
+          $<TARGET_FILE:vigil-m7-fault> process-stack)
 
 # The hardware watchdog: a loop that stops kicking is ended by its NMI with
 # a line and exit code 99, after the kicks it did get; one that keeps
@@ -62,7 +69,7 @@ set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-waits-
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error
   vigil-m7-stack-overflow-is-reported vigil-m7-undefined-instruction-is-reported
-  PROPERTIES LABELS target TIMEOUT 300)
+  vigil-m7-process-stack-fault-reports-its-pc PROPERTIES LABELS target TIMEOUT 300)
 
 # The firmware image: the oncoming game closed loop for 60 cycles with a
 # 90 ms solve budget (the margin of the days when warm solves took up to

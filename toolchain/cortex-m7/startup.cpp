@@ -144,9 +144,13 @@ extern "C" [[noreturn]] void Reset_Handler() {
 }
 
 // Entered on the fresh stack top (vigil_fault_entry), so it works even when
-// the fault was a stack overflow. `frame` is the faulting stack pointer.
+// the fault was a stack overflow. `frame` is the exception frame's address
+// on the stack it was pushed on; `pc` is its stacked pc, read by the entry
+// before this function's own frame could overwrite it, and valid only when
+// `pc_known` (the frame lay inside the image's RAM).
 extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* frame,
-                                                           std::uint32_t exception) {
+                                                           std::uint32_t exception,
+                                                           std::uint32_t pc, bool pc_known) {
   static char line[160];
   char* out = line;
   append(out, "vigil: fault: ");
@@ -157,13 +161,11 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   append_hex(out, scs::reg(scs::kCfsr));
   append(out, " hfsr=");
   append_hex(out, scs::reg(scs::kHfsr));
-  // The stacked PC is only readable when the frame was pushed inside the
-  // stack; a stack pointer below it means the stack overflowed.
-  if (frame >= __stack_bottom && frame + 8 <= __stack_top) {
+  if (pc_known) {
     append(out, " pc=");
-    append_hex(out, frame[6]);
+    append_hex(out, pc);
   } else if (frame < __stack_bottom) {
-    append(out, " (stack overflow)");
+    append(out, " (stack overflow)");  // the frame could not be pushed: MPU guard
   }
   append(out, "\n");
   *out = '\0';
@@ -171,14 +173,35 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   semihosting::exit(semihosting::kFaultExitCode);
 }
 
-// Every fault and unexpected exception: restart on the stack top, then
-// report with the exception number from IPSR.
+// Every fault and unexpected exception.
+// The exception frame is on the stack the interrupted code ran on:
+// EXC_RETURN bit 2 (in LR) set means the process stack, clear the main
+// stack. Its stacked pc (word 6, in the basic and the FP frame alike) is
+// read first, and only from a frame inside the image's RAM (the main stack
+// at its bottom, then .data and .bss, where a process stack would live):
+// below it is the MPU guard a stack overflow runs into. Then it restarts on
+// the stack top, as the interrupted code may have run the stack out (the
+// report's own frame there may overwrite the exception frame), and reports
+// with the exception number from IPSR.
 extern "C" [[gnu::naked]] void vigil_fault_entry() {
   asm volatile(
-      "mrs r0, msp\n"
+      "tst lr, #4\n"
+      "ite eq\n"
+      "mrseq r0, msp\n"
+      "mrsne r0, psp\n"
       "mrs r1, ipsr\n"
-      "ldr r2, =__stack_top\n"
-      "mov sp, r2\n"
+      "movs r3, #0\n"  // pc_known
+      "ldr r2, =__stack_bottom\n"
+      "cmp r0, r2\n"
+      "blo 1f\n"
+      "ldr r2, =__bss_end - 32\n"
+      "cmp r0, r2\n"
+      "bhi 1f\n"
+      "ldr r2, [r0, #24]\n"
+      "movs r3, #1\n"
+      "1:\n"
+      "ldr ip, =__stack_top\n"
+      "mov sp, ip\n"
       "b vigil_report_fault\n"
       ".ltorg\n");
 }
