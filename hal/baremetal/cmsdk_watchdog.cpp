@@ -1,7 +1,7 @@
 #include "hal/baremetal/cmsdk_watchdog.hpp"
 
+#include "hal/baremetal/fault_report.hpp"
 #include "hal/baremetal/scs_registers.hpp"
-#include "hal/baremetal/semihosting.hpp"
 
 namespace vigil::hal::baremetal {
 namespace {
@@ -45,18 +45,9 @@ void CmsdkWatchdog::kick() {
 
 }  // namespace vigil::hal::baremetal
 
-extern "C" [[noreturn, gnu::used]] void vigil_watchdog_expired() {
-  vigil::hal::baremetal::semihosting::write0(
-      "vigil: fault: watchdog expired (the loop stopped kicking it)\n");
-  vigil::hal::baremetal::semihosting::exit(vigil::hal::baremetal::semihosting::kFaultExitCode);
-}
-
-// Replaces start-up's weak NMI entry. Restarts on the stack top first, as
-// the fault entry does: the loop may have hung in a runaway recursion.
-extern "C" [[gnu::naked]] void NMI_Handler() {
-  asm volatile(
-      "ldr r0, =__stack_top\n"
-      "mov sp, r0\n"
-      "b vigil_watchdog_expired\n"
-      ".ltorg\n");
+// The NMI is the watchdog's interrupt: the start-up code's fault entry
+// reports it with the pc the loop hung at, on a fresh stack (the loop may
+// have hung in a runaway recursion), and exits.
+extern "C" const char* vigil_nmi_reason() noexcept {
+  return "watchdog expired (the loop stopped kicking it)";
 }

@@ -2,8 +2,10 @@
 // The Arm CMSDK APB watchdog (mps2-an500: at 0x40008000, clocked at 25 MHz,
 // its interrupt wired to NMI). The first kick starts it, so INIT's solve,
 // which has no deadline, runs before it; from then on a loop that stops
-// kicking for timeout_us ends the run: the NMI prints
-// "vigil: fault: watchdog expired" and exits with the fault code (99).
+// kicking for timeout_us ends the run: the NMI, through the start-up code's
+// fault entry (hal/baremetal/fault_report.hpp), prints
+// "vigil: fault: watchdog expired (the loop stopped kicking it) pc=0x..."
+// with the pc the loop hung at, and exits with the fault code (99).
 #include <cstdint>
 
 #include "hal/clock.hpp"

@@ -51,6 +51,11 @@ add_test(NAME vigil-m7-process-stack-fault-reports-its-pc
 vigil_m7_image(vigil-m7-watchdog watchdog_main.cpp)
 add_test(NAME vigil-m7-watchdog-ends-a-hung-loop
   COMMAND ${expect_failure} --status 99
+          "^vigil: fault: watchdog expired \\(the loop stopped kicking it\\) pc=0x[0-9a-f]{8}$"
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> hang)
+# ... at the pc where it hung: inside the function that spins.
+add_test(NAME vigil-m7-watchdog-reports-where-the-loop-hung
+  COMMAND ${pc_in_function} $<TARGET_FILE:vigil-m7-watchdog> spin_without_kicking
           "^vigil: fault: watchdog expired" ${CMAKE_CROSSCOMPILING_EMULATOR}
           $<TARGET_FILE:vigil-m7-watchdog> hang)
 # ... and only after the kicks stopped.
@@ -63,8 +68,9 @@ set_tests_properties(vigil-m7-watchdog-kicked-never-fires PROPERTIES
   PASS_REGULAR_EXPRESSION "never fired" FAIL_REGULAR_EXPRESSION "fault")
 # A watchdog that never fires leaves the hung image running: a short timeout
 # makes that a failure in seconds (it runs in 0.3 s).
-set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-waits-for-the-kicks-to-stop
-  vigil-m7-watchdog-kicked-never-fires PROPERTIES LABELS target TIMEOUT 30)
+set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-reports-where-the-loop-hung
+  vigil-m7-watchdog-waits-for-the-kicks-to-stop vigil-m7-watchdog-kicked-never-fires
+  PROPERTIES LABELS target TIMEOUT 30)
 
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error

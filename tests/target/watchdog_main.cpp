@@ -1,12 +1,19 @@
 // The CMSDK watchdog on QEMU mps2-an500, chosen by the command line:
-//   hang  kick every 20 ms for 200 ms, then stop: the 50 ms watchdog's NMI
-//         must end the run ("watchdog expired", exit code 99)
+//   hang  kick every 20 ms for 200 ms, then stop in spin_without_kicking():
+//         the 50 ms watchdog's NMI must end the run ("watchdog expired",
+//         exit code 99) and report a pc inside that function
 //   kick  kick every 20 ms for 1 s: it must never fire (exit code 0)
 #include <cstring>
 
 #include "hal/baremetal/cmsdk_watchdog.hpp"
 #include "hal/baremetal/semihosting.hpp"
 #include "hal/baremetal/systick_clock.hpp"
+
+// A loop that never kicks. Its own function, never inlined, with a C name,
+// so the test finds its address range with nm (tests/support/pc_in_function.sh).
+extern "C" [[noreturn, gnu::noinline]] void spin_without_kicking() {
+  for (;;) asm volatile("" ::: "memory");
+}
 
 int main(int argc, char** argv) {
   using namespace vigil::hal;
@@ -25,5 +32,5 @@ int main(int argc, char** argv) {
   baremetal::semihosting::write0(hang ? "watchdog: kicked for 200 ms, now hanging\n"
                                       : "watchdog: kicked for 1 s, never fired\n");
   if (!hang) return 0;
-  for (;;) asm volatile("" ::: "memory");  // a loop that never kicks
+  spin_without_kicking();
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/baremetal/fault_report.hpp"
 #include "hal/baremetal/scs_registers.hpp"
 #include "hal/baremetal/semihosting.hpp"
 #include "hal/baremetal/stack_usage.hpp"
@@ -107,9 +108,11 @@ void append_hex(char*& out, std::uint32_t value) {
   for (int shift = 28; shift >= 0; shift -= 4) *out++ = "0123456789abcdef"[(value >> shift) & 0xF];
 }
 
+constexpr std::uint32_t kNmiException = 2;
+
 const char* exception_name(std::uint32_t number) {
   switch (number) {
-    case 2:
+    case kNmiException:
       return "NMI";
     case 3:
       return "HardFault";
@@ -143,6 +146,10 @@ extern "C" [[noreturn]] void Reset_Handler() {
   semihosting::exit(main(argc, argv));
 }
 
+// Without a backend that names it (the CMSDK watchdog), an NMI is reported
+// like a fault.
+extern "C" [[gnu::weak]] const char* vigil_nmi_reason() noexcept { return nullptr; }
+
 // Entered on the fresh stack top (vigil_fault_entry), so it works even when
 // the fault was a stack overflow. `frame` is the exception frame's address
 // on the stack it was pushed on; `pc` is its stacked pc, read by the entry
@@ -154,13 +161,18 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   static char line[160];
   char* out = line;
   append(out, "vigil: fault: ");
-  append(out, exception_name(exception));
-  append(out, " exception=");
-  append_hex(out, exception);
-  append(out, " cfsr=");
-  append_hex(out, scs::reg(scs::kCfsr));
-  append(out, " hfsr=");
-  append_hex(out, scs::reg(scs::kHfsr));
+  const char* reason = exception == kNmiException ? vigil_nmi_reason() : nullptr;
+  if (reason != nullptr) {
+    append(out, reason);
+  } else {
+    append(out, exception_name(exception));
+    append(out, " exception=");
+    append_hex(out, exception);
+    append(out, " cfsr=");
+    append_hex(out, scs::reg(scs::kCfsr));
+    append(out, " hfsr=");
+    append_hex(out, scs::reg(scs::kHfsr));
+  }
   if (pc_known) {
     append(out, " pc=");
     append_hex(out, pc);
@@ -173,7 +185,7 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   semihosting::exit(semihosting::kFaultExitCode);
 }
 
-// Every fault and unexpected exception.
+// Every fault and unexpected exception, the NMI included.
 // The exception frame is on the stack the interrupted code ran on:
 // EXC_RETURN bit 2 (in LR) set means the process stack, clear the main
 // stack. Its stacked pc (word 6, in the basic and the FP frame alike) is
@@ -224,7 +236,7 @@ constexpr int kVectors = 16 + 64;  // the core's exceptions, then device interru
 [[gnu::used, gnu::section(".isr_vector")]] const Handler kVectorTable[kVectors] = {
     reinterpret_cast<Handler>(__stack_top),
     Reset_Handler,
-    NMI_Handler,        // a fault unless a backend (the CMSDK watchdog) takes it
+    NMI_Handler,        // reported like a fault, named by vigil_nmi_reason()
     vigil_fault_entry,  // HardFault
     vigil_fault_entry,  // MemManage
     vigil_fault_entry,  // BusFault
