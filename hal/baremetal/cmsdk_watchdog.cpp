@@ -13,6 +13,7 @@ constexpr std::uintptr_t kControl = kBase + 0x008;
 constexpr std::uintptr_t kIntClr = kBase + 0x00C;
 constexpr std::uintptr_t kLock = kBase + 0xC00;
 constexpr std::uint32_t kControlIntEnable = 1u << 0;
+constexpr std::uint32_t kControlResetEnable = 1u << 1;
 constexpr std::uint32_t kUnlockKey = 0x1ACCE551;
 
 // Every write goes between an unlock and a lock, so a stray store cannot
@@ -36,7 +37,17 @@ void CmsdkWatchdog::kick() {
   unlocked([&] {
     if (first) {
       scs::reg(kLoad) = load_;  // loads the counter too
-      scs::reg(kControl) = kControlIntEnable;
+      // The first expiry raises the NMI; the counter reloads, and a second
+      // expiry with the interrupt still uncleared asserts the reset when
+      // RESEN is set. The NMI never returns: it ends the run through
+      // semihosting, whose BKPT faults inside the NMI (lockup) on a board
+      // with no debugger attached, and a hang there would never end
+      // either; RESEN makes that second expiry reset the chip. QEMU's model
+      // (hw/watchdog/cmsdk-apb-watchdog.c) resets the machine at a second
+      // expiry with RESEN too, but there the NMI has exited through
+      // semihosting long before: a few hundred instructions (ns each under
+      // -icount shift=0) against a whole timeout.
+      scs::reg(kControl) = kControlIntEnable | kControlResetEnable;
     } else {
       scs::reg(kIntClr) = 1;  // any write reloads the counter
     }

@@ -6,6 +6,9 @@
 // fault entry (hal/baremetal/fault_report.hpp), prints
 // "vigil: fault: watchdog expired (the loop stopped kicking it) pc=0x..."
 // with the pc the loop hung at, and exits with the fault code (99).
+// The first kick sets RESEN with INTEN: should the NMI itself hang (on a
+// board with no debugger attached its semihosting calls fault), the second
+// expiry resets the chip.
 #include <cstdint>
 
 #include "hal/clock.hpp"

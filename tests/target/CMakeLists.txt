@@ -66,11 +66,17 @@ add_test(NAME vigil-m7-watchdog-kicked-never-fires
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
 set_tests_properties(vigil-m7-watchdog-kicked-never-fires PROPERTIES
   PASS_REGULAR_EXPRESSION "never fired" FAIL_REGULAR_EXPRESSION "fault")
+# RESEN is set with INTEN (cmsdk_watchdog.cpp): an NMI that itself hangs
+# would reset the chip at the second expiry.
+add_test(NAME vigil-m7-watchdog-is-armed-to-reset
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
+set_tests_properties(vigil-m7-watchdog-is-armed-to-reset PROPERTIES
+  PASS_REGULAR_EXPRESSION "INTEN and RESEN set" FAIL_REGULAR_EXPRESSION "fault|not armed")
 # A watchdog that never fires leaves the hung image running: a short timeout
 # makes that a failure in seconds (it runs in 0.3 s).
 set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-reports-where-the-loop-hung
   vigil-m7-watchdog-waits-for-the-kicks-to-stop vigil-m7-watchdog-kicked-never-fires
-  PROPERTIES LABELS target TIMEOUT 30)
+  vigil-m7-watchdog-is-armed-to-reset PROPERTIES LABELS target TIMEOUT 30)
 
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error

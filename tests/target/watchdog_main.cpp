@@ -2,10 +2,14 @@
 //   hang  kick every 20 ms for 200 ms, then stop in spin_without_kicking():
 //         the 50 ms watchdog's NMI must end the run ("watchdog expired",
 //         exit code 99) and report a pc inside that function
-//   kick  kick every 20 ms for 1 s: it must never fire (exit code 0)
+//   kick  kick every 20 ms for 1 s: it must never fire (exit code 0), and
+//         its control register must then hold INTEN and RESEN (read here,
+//         not through the driver: a hung NMI must reset the chip)
+#include <cstdint>
 #include <cstring>
 
 #include "hal/baremetal/cmsdk_watchdog.hpp"
+#include "hal/baremetal/scs_registers.hpp"
 #include "hal/baremetal/semihosting.hpp"
 #include "hal/baremetal/systick_clock.hpp"
 
@@ -31,6 +35,12 @@ int main(int argc, char** argv) {
   }
   baremetal::semihosting::write0(hang ? "watchdog: kicked for 200 ms, now hanging\n"
                                       : "watchdog: kicked for 1 s, never fired\n");
-  if (!hang) return 0;
+  if (!hang) {
+    constexpr std::uintptr_t kWdogControl = 0x40008008;  // Arm DDI 0479, 3.9
+    const bool int_and_reset = (vigil::hal::baremetal::scs::reg(kWdogControl) & 3u) == 3u;
+    baremetal::semihosting::write0(int_and_reset ? "watchdog: INTEN and RESEN set\n"
+                                                 : "watchdog: not armed to reset\n");
+    return 0;
+  }
   spin_without_kicking();
 }
