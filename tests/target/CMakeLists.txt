@@ -8,6 +8,7 @@ add_test(NAME vigil-m7-smoke COMMAND vigil-m7-smoke)
 
 set(nm_gate ${PROJECT_SOURCE_DIR}/toolchain/check-no-heap.sh ${CMAKE_NM})
 set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+set(pc_in_function ${PROJECT_SOURCE_DIR}/tests/support/pc_in_function.sh ${CMAKE_NM})
 
 # The nm gate passes a clean image...
 add_test(NAME vigil-m7-nm-gate-passes-smoke COMMAND ${nm_gate} $<TARGET_FILE:vigil-m7-smoke>)
@@ -37,6 +38,12 @@ add_test(NAME vigil-m7-stack-overflow-is-reported
 add_test(NAME vigil-m7-undefined-instruction-is-reported
   COMMAND ${expect_failure} --status 99 "vigil: fault: UsageFault .* pc=0x"
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-fault> undefined)
+# The fault entry takes the frame from the stack EXC_RETURN names: a fault on
+# the process stack reports the pc stacked there.
+add_test(NAME vigil-m7-process-stack-fault-reports-its-pc
+  COMMAND ${pc_in_function} $<TARGET_FILE:vigil-m7-fault> undefined_on_process_stack
+          "^vigil: fault: UsageFault" ${CMAKE_CROSSCOMPILING_EMULATOR}
+          $<TARGET_FILE:vigil-m7-fault> process-stack)
 
 # The hardware watchdog: a loop that stops kicking is ended by its NMI with
 # a line and exit code 99, after the kicks it did get; one that keeps
@@ -44,6 +51,11 @@ add_test(NAME vigil-m7-undefined-instruction-is-reported
 vigil_m7_image(vigil-m7-watchdog watchdog_main.cpp)
 add_test(NAME vigil-m7-watchdog-ends-a-hung-loop
   COMMAND ${expect_failure} --status 99
+          "^vigil: fault: watchdog expired \\(the loop stopped kicking it\\) pc=0x[0-9a-f]{8}$"
+          ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> hang)
+# ... at the pc where it hung: inside the function that spins.
+add_test(NAME vigil-m7-watchdog-reports-where-the-loop-hung
+  COMMAND ${pc_in_function} $<TARGET_FILE:vigil-m7-watchdog> spin_without_kicking
           "^vigil: fault: watchdog expired" ${CMAKE_CROSSCOMPILING_EMULATOR}
           $<TARGET_FILE:vigil-m7-watchdog> hang)
 # ... and only after the kicks stopped.
@@ -54,15 +66,22 @@ add_test(NAME vigil-m7-watchdog-kicked-never-fires
   COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
 set_tests_properties(vigil-m7-watchdog-kicked-never-fires PROPERTIES
   PASS_REGULAR_EXPRESSION "never fired" FAIL_REGULAR_EXPRESSION "fault")
+# RESEN is set with INTEN (cmsdk_watchdog.cpp): an NMI that itself hangs
+# would reset the chip at the second expiry.
+add_test(NAME vigil-m7-watchdog-is-armed-to-reset
+  COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-m7-watchdog> kick)
+set_tests_properties(vigil-m7-watchdog-is-armed-to-reset PROPERTIES
+  PASS_REGULAR_EXPRESSION "INTEN and RESEN set" FAIL_REGULAR_EXPRESSION "fault|not armed")
 # A watchdog that never fires leaves the hung image running: a short timeout
 # makes that a failure in seconds (it runs in 0.3 s).
-set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-waits-for-the-kicks-to-stop
-  vigil-m7-watchdog-kicked-never-fires PROPERTIES LABELS target TIMEOUT 30)
+set_tests_properties(vigil-m7-watchdog-ends-a-hung-loop vigil-m7-watchdog-reports-where-the-loop-hung
+  vigil-m7-watchdog-waits-for-the-kicks-to-stop vigil-m7-watchdog-kicked-never-fires
+  vigil-m7-watchdog-is-armed-to-reset PROPERTIES LABELS target TIMEOUT 30)
 
 set_tests_properties(vigil-m7-smoke vigil-m7-nm-gate-passes-smoke vigil-m7-nm-gate-catches-malloc
   vigil-m7-nm-gate-catches-operator-new vigil-m7-wrap-makes-malloc-a-link-error
   vigil-m7-stack-overflow-is-reported vigil-m7-undefined-instruction-is-reported
-  PROPERTIES LABELS target TIMEOUT 300)
+  vigil-m7-process-stack-fault-reports-its-pc PROPERTIES LABELS target TIMEOUT 300)
 
 # The firmware image: the oncoming game closed loop for 60 cycles with a
 # 90 ms solve budget (the margin of the days when warm solves took up to

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/baremetal/fault_report.hpp"
 #include "hal/baremetal/scs_registers.hpp"
 #include "hal/baremetal/semihosting.hpp"
 #include "hal/baremetal/stack_usage.hpp"
@@ -107,9 +108,11 @@ void append_hex(char*& out, std::uint32_t value) {
   for (int shift = 28; shift >= 0; shift -= 4) *out++ = "0123456789abcdef"[(value >> shift) & 0xF];
 }
 
+constexpr std::uint32_t kNmiException = 2;
+
 const char* exception_name(std::uint32_t number) {
   switch (number) {
-    case 2:
+    case kNmiException:
       return "NMI";
     case 3:
       return "HardFault";
@@ -143,27 +146,38 @@ extern "C" [[noreturn]] void Reset_Handler() {
   semihosting::exit(main(argc, argv));
 }
 
+// Without a backend that names it (the CMSDK watchdog), an NMI is reported
+// like a fault.
+extern "C" [[gnu::weak]] const char* vigil_nmi_reason() noexcept { return nullptr; }
+
 // Entered on the fresh stack top (vigil_fault_entry), so it works even when
-// the fault was a stack overflow. `frame` is the faulting stack pointer.
+// the fault was a stack overflow. `frame` is the exception frame's address
+// on the stack it was pushed on; `pc` is its stacked pc, read by the entry
+// before this function's own frame could overwrite it, and valid only when
+// `pc_known` (the frame lay inside the image's RAM).
 extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* frame,
-                                                           std::uint32_t exception) {
+                                                           std::uint32_t exception,
+                                                           std::uint32_t pc, bool pc_known) {
   static char line[160];
   char* out = line;
   append(out, "vigil: fault: ");
-  append(out, exception_name(exception));
-  append(out, " exception=");
-  append_hex(out, exception);
-  append(out, " cfsr=");
-  append_hex(out, scs::reg(scs::kCfsr));
-  append(out, " hfsr=");
-  append_hex(out, scs::reg(scs::kHfsr));
-  // The stacked PC is only readable when the frame was pushed inside the
-  // stack; a stack pointer below it means the stack overflowed.
-  if (frame >= __stack_bottom && frame + 8 <= __stack_top) {
+  const char* reason = exception == kNmiException ? vigil_nmi_reason() : nullptr;
+  if (reason != nullptr) {
+    append(out, reason);
+  } else {
+    append(out, exception_name(exception));
+    append(out, " exception=");
+    append_hex(out, exception);
+    append(out, " cfsr=");
+    append_hex(out, scs::reg(scs::kCfsr));
+    append(out, " hfsr=");
+    append_hex(out, scs::reg(scs::kHfsr));
+  }
+  if (pc_known) {
     append(out, " pc=");
-    append_hex(out, frame[6]);
+    append_hex(out, pc);
   } else if (frame < __stack_bottom) {
-    append(out, " (stack overflow)");
+    append(out, " (stack overflow)");  // the frame could not be pushed: MPU guard
   }
   append(out, "\n");
   *out = '\0';
@@ -171,14 +185,35 @@ extern "C" [[noreturn, gnu::used]] void vigil_report_fault(const std::uint32_t* 
   semihosting::exit(semihosting::kFaultExitCode);
 }
 
-// Every fault and unexpected exception: restart on the stack top, then
-// report with the exception number from IPSR.
+// Every fault and unexpected exception, the NMI included.
+// The exception frame is on the stack the interrupted code ran on:
+// EXC_RETURN bit 2 (in LR) set means the process stack, clear the main
+// stack. Its stacked pc (word 6, in the basic and the FP frame alike) is
+// read first, and only from a frame inside the image's RAM (the main stack
+// at its bottom, then .data and .bss, where a process stack would live):
+// below it is the MPU guard a stack overflow runs into. Then it restarts on
+// the stack top, as the interrupted code may have run the stack out (the
+// report's own frame there may overwrite the exception frame), and reports
+// with the exception number from IPSR.
 extern "C" [[gnu::naked]] void vigil_fault_entry() {
   asm volatile(
-      "mrs r0, msp\n"
+      "tst lr, #4\n"
+      "ite eq\n"
+      "mrseq r0, msp\n"
+      "mrsne r0, psp\n"
       "mrs r1, ipsr\n"
-      "ldr r2, =__stack_top\n"
-      "mov sp, r2\n"
+      "movs r3, #0\n"  // pc_known
+      "ldr r2, =__stack_bottom\n"
+      "cmp r0, r2\n"
+      "blo 1f\n"
+      "ldr r2, =__bss_end - 32\n"
+      "cmp r0, r2\n"
+      "bhi 1f\n"
+      "ldr r2, [r0, #24]\n"
+      "movs r3, #1\n"
+      "1:\n"
+      "ldr ip, =__stack_top\n"
+      "mov sp, ip\n"
       "b vigil_report_fault\n"
       ".ltorg\n");
 }
@@ -201,7 +236,7 @@ constexpr int kVectors = 16 + 64;  // the core's exceptions, then device interru
 [[gnu::used, gnu::section(".isr_vector")]] const Handler kVectorTable[kVectors] = {
     reinterpret_cast<Handler>(__stack_top),
     Reset_Handler,
-    NMI_Handler,        // a fault unless a backend (the CMSDK watchdog) takes it
+    NMI_Handler,        // reported like a fault, named by vigil_nmi_reason()
     vigil_fault_entry,  // HardFault
     vigil_fault_entry,  // MemManage
     vigil_fault_entry,  // BusFault
