@@ -37,6 +37,10 @@ void CmsdkWatchdog::kick() {
   unlocked([&] {
     if (first) {
       scs::reg(kLoad) = load_;  // loads the counter too
+      // QEMU 7.2's model counts down from reset even while disabled, and
+      // flags an expiry after ~172 s; cleared here so that a late first
+      // kick does not enable an interrupt already pending.
+      scs::reg(kIntClr) = 1;
       // The first expiry raises the NMI; the counter reloads, and a second
       // expiry with the interrupt still uncleared asserts the reset when
       // RESEN is set. The NMI never returns: it ends the run through
