@@ -27,12 +27,7 @@ Residual<typename Spec::Scalar> constraint_value(
       const Scalar dx = x(oi + kPx) - x(oj + kPx), dy = x(oi + kPy) - x(oj + kPy);
       const Scalar dist = std::sqrt(dx * dx + dy * dy);
       c.value = row.bound - dist;
-      if (dist > Scalar(0)) {
-        c.add(oi + kPx, -dx / dist);
-        c.add(oi + kPy, -dy / dist);
-        c.add(oj + kPx, dx / dist);
-        c.add(oj + kPy, dy / dist);
-      }
+      add_closing_gradient(c, oi, oj, dx, dy, dist);
       return c;
     }
     case RowKind::lane: {  // c = d_l(p) - d_lane, d_lane = row.bound
@@ -73,6 +68,10 @@ Residual<typename Spec::Scalar> constraint_value(
 // The owner's augmented-Lagrangian term for one row and step (math.md §5):
 //   1/2 mu max(0, c + lambda/mu)^2 - lambda^2 / (2 mu),
 // added as the residual max(0, c + lambda/mu) with weight mu (Gauss-Newton).
+// That drops mu max(0, c + lambda/mu) times c's own curvature: negative
+// semidefinite for a proximity row, zero for the bounds, and for a lane row
+// whose nearest lane point is a vertex the positive semidefinite
+// (I - g g^T) / d of the distance to it.
 // True when the hinge is active and the row's residual was added.
 template <typename Scalar, typename Vec, typename Mat>
 bool accumulate_penalty(const Residual<Scalar>& c, Scalar lambda, Scalar mu, Scalar& value, Vec* l,

@@ -12,6 +12,20 @@ namespace vigil::planner {
 // Position, heading and speed sit at offsets 0..3 of both models.
 constexpr int kPx = 0, kPy = 1, kHeading = 2, kSpeed = 3;
 
+// Adds the gradient of -|p_i - p_j| (the residual of the proximity term and
+// row) to r: minus the unit vector from j to i on i's position, plus it on
+// j's. Coincident players have no such vector; +x stands in, so there the
+// term keeps its value and its push apart instead of vanishing.
+template <typename Scalar>
+void add_closing_gradient(Residual<Scalar>& r, int oi, int oj, Scalar dx, Scalar dy, Scalar dist) {
+  const bool apart = dist > Scalar(0);
+  const Scalar ux = apart ? dx / dist : Scalar(1), uy = apart ? dy / dist : Scalar(0);
+  r.add(oi + kPx, -ux);
+  r.add(oi + kPy, -uy);
+  r.add(oj + kPx, ux);
+  r.add(oj + kPy, uy);
+}
+
 template <typename Scalar>
 bool term_active(const CostTerm<Scalar>& t, int k, const Window& owner_window) {
   switch (t.phase) {
@@ -75,13 +89,10 @@ void term_residuals(const Spec& spec, const CostTerm<typename Spec::Scalar>& t,
       const int oj = P::state_offset[t.other];
       const Scalar dx = x(oi + kPx) - x(oj + kPx), dy = x(oi + kPy) - x(oj + kPy);
       const Scalar dist = std::sqrt(dx * dx + dy * dy);
-      if (!(dist < t.ref) || dist <= Scalar(0)) return;
+      if (!(dist < t.ref)) return;
       auto& r = out.next();  // r = d_prox - |p_i - p_j| > 0
       r.value = t.ref - dist;
-      r.add(oi + kPx, -dx / dist);
-      r.add(oi + kPy, -dy / dist);
-      r.add(oj + kPx, dx / dist);
-      r.add(oj + kPy, dy / dist);
+      add_closing_gradient(r, oi, oj, dx, dy, dist);
       return;
     }
     case TermKind::adversarial: {

@@ -118,6 +118,45 @@ TEST(StageCost, ValuesFollowMathMdInEveryPhase) {
       }
 }
 
+// Two players at the same point: the proximity term and row keep their
+// value there (d_prox, the limit as they close in) and a unit push apart.
+// Before 2026-12-23 the term vanished at exactly zero distance, so J_i
+// jumped by 1/2 w d_prox^2, and the row lost its gradient.
+TEST(StageCost, ProximityTermAndRowHoldAtCoincidentPlayers) {
+  const Spec spec = make_spec();
+  std::mt19937 rng(5);
+  State x = scene(rng, spec, Spot::segment_interior, true);
+  for (int t = 0; t < spec.num_terms; ++t) {
+    const auto& term = spec.terms[t];
+    if (term.kind != TermKind::proximity) continue;
+    const int oi = kStateOffset[term.player], oj = kStateOffset[term.other];
+    for (const double gap_m : {1e-9, 0.0}) {
+      SCOPED_TRACE(testing::Message() << "term " << t << ", gap " << gap_m << " m");
+      State at = x;
+      at(oj) = at(oi) + gap_m;
+      at(oj + 1) = at(oi + 1);
+      planner::ResidualPair<double> r;
+      planner::term_residuals(spec, term, at, r);
+      ASSERT_EQ(r.count, 1);
+      EXPECT_NEAR(r.r[0].value, term.ref, 1e-8);
+      double norm2 = 0;
+      for (int a = 0; a < r.r[0].count; ++a) norm2 += r.r[0].grad[a] * r.r[0].grad[a];
+      EXPECT_NEAR(norm2, 2.0, 1e-12);  // a unit vector on each player
+    }
+  }
+  for (int row = 0; row < spec.num_rows; ++row) {
+    const auto& rw = spec.rows[row];
+    if (rw.kind != RowKind::proximity) continue;
+    State at = x;
+    const int oi = kStateOffset[rw.owner], oj = kStateOffset[rw.other];
+    at(oj) = at(oi);
+    at(oj + 1) = at(oi + 1);
+    const auto c = planner::constraint_value(spec, rw, at);
+    EXPECT_EQ(c.value, rw.bound) << "row " << row;
+    EXPECT_EQ(c.count, 4) << "row " << row;
+  }
+}
+
 // The cooperative step has the proximity hinge inside d_prox; the
 // adversarial step has the pull toward the ego; the terminal step has no
 // controls. Penalties: all active with lambda > 0, or every other lambda
