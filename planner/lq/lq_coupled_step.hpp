@@ -4,6 +4,7 @@
 // u_i = -P_i dx - alpha_i and the value functions at k out. The general
 // case; lq_feedback_nash_step uses it where cheaper forms do not apply.
 #include <Eigen/Core>
+#include <limits>
 #include <tuple>
 
 #include "planner/core/static_for.hpp"
@@ -71,11 +72,15 @@ LqStepResult<P> lq_coupled_step(const LinearModel<P>& lin, const QuadraticModel<
   // ill-posed at this step. Shift and count rather than divide by ~0.
   Eigen::Matrix<Scalar, m, m> LU = S;
   Eigen::Matrix<Scalar, m, n + 1> X = Y;
-  if (!(lu_solve_in_place(LU, X) > Scalar(1e-12))) {
+  if (!(lu_solve_in_place(LU, X) > kIllPosedPivotRatio<Scalar>)) {
     const Scalar shift = Scalar(1e-6) * (Scalar(1) + S.diagonal().cwiseAbs().maxCoeff());
     S.diagonal().array() += shift;
     X = Y;
-    lu_solve_in_place(S, X);
+    // Still singular (or not finite): no strategy solves this step. NaN
+    // gains make the sweep non-finite, so the solve says `diverged` and
+    // falls back to its best iterate instead of running on B'ZA unsolved.
+    if (!(lu_solve_in_place(S, X) > Scalar(0)))
+      X.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
     result.regularised = true;
   }
   gain = X.template leftCols<n>();

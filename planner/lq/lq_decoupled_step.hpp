@@ -173,7 +173,7 @@ bool own_block_strategy(const LinearModel<P>& lin, const QuadraticModel<P>& quad
   X.template leftCols<ni>() = btZ.lazyProduct(std::get<i>(lin.A));
   X.col(ni) = bi.transpose().lazyProduct(V.zeta[i].template segment<ni>(oi)) +
               quad.r.template segment<mi>(ci);
-  const bool well_posed = lu_solve_in_place(S, X) > Scalar(1e-12);
+  const bool well_posed = lu_solve_in_place(S, X) > kIllPosedPivotRatio<Scalar>;
   gain.template block<mi, ni>(ci, oi) = X.template leftCols<ni>();
   alpha.template segment<mi>(ci) = X.col(ni);
   return well_posed;

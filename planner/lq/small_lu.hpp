@@ -4,12 +4,22 @@
 // kernels, which are slower at m <= 12 and keep a heap fallback that the
 // bare-metal image's nm gate would flag.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "planner/core/static_for.hpp"
 
 namespace vigil::planner {
+
+// Below this ratio of the smallest to the largest pivot an LQ step's S is
+// treated as singular: 1e-12 in double; in float, where 1e-12 is never
+// reached before an exact zero, a hundred epsilons.
+template <typename Scalar>
+constexpr Scalar kIllPosedPivotRatio = std::max(Scalar(1e-12),
+                                                Scalar(100) *
+                                                    std::numeric_limits<Scalar>::epsilon());
 
 // Factorises S in place and overwrites Y with X. Returns the ratio of the
 // smallest to the largest pivot magnitude (0 when S is singular, Y then
