@@ -33,11 +33,15 @@ constexpr int kStopReasons = int(StopReason::diverged) + 1;
 // note on an accepted one.
 enum class InputError : std::uint8_t {
   none,
-  non_finite_state,       // NaN or Inf in x_0
-  bad_lane,               // fewer than 2 points, a zero-length segment, or non-finite
-  bad_window,             // adversarial window outside [0, K] steps or reversed
-  bad_parameter,          // dt, wheelbase, weight or bound out of range
-  initial_state_violates  // x_0 already violates a constraint: status can only be infeasible
+  non_finite_state,  // NaN or Inf in x_0
+  bad_lane,          // fewer than 2 points, a zero-length segment, or non-finite
+  bad_window,        // adversarial window outside [0, K] steps or reversed
+  bad_parameter,     // dt, wheelbase, weight or bound out of range
+  // A note on an accepted game, never a rejection: x_0 already violates a
+  // constraint. Violations count from step 1, so a plan that is back inside
+  // every bound by then may still be converged; one that is not is never
+  // max_iterations but infeasible.
+  initial_state_violates
 };
 
 constexpr const char* to_string(SolveStatus s) {

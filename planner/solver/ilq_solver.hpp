@@ -173,10 +173,24 @@ class IlqSolver {
     return violation > opt.tol_constraint ? violation - opt.tol_constraint : Scalar(0);
   }
 
+  // A warm start's multipliers and penalties must be a state the augmented
+  // Lagrangian can reach: finite, lambda >= 0 and mu > 0. Anything else
+  // (a corrupted or hand-edited workspace) would make every sweep non-finite
+  // and every later warm re-solve fail the same way.
+  static bool multipliers_usable(const Spec& spec, const WS& ws) {
+    for (int r = 0; r < spec.num_rows; ++r) {
+      if (!(ws.mu[r] > Scalar(0)) || !std::isfinite(ws.mu[r])) return false;
+      for (int k = 0; k <= K; ++k)
+        if (!(ws.lambda[k][r] >= Scalar(0)) || !std::isfinite(ws.lambda[k][r])) return false;
+    }
+    return true;
+  }
+
   static void keep_if_best(WS& ws, const Options& opt, Scalar violation) {
     if (excess(opt, violation) <= excess(opt, ws.best_violation) &&
         strategy_is_finite(ws.solution, ws.gain)) {
       ws.best_violation = violation;
+      ws.best_merit = ws.stats.merit;
       ws.best = ws.solution;
       ws.best_gain = ws.gain;
     }
@@ -223,7 +237,6 @@ class IlqSolver {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
       if (deadline.expired()) return Inner::deadline;
       ++st.iterations;
-      st.merit = merit0;
       st.push_merit(merit0);
       if (merit0 <= opt.tol_merit) return Inner::converged;
 
@@ -237,7 +250,7 @@ class IlqSolver {
           ++st.damping_increases;
           const Sweep again = sweep_solution(spec, ws, service);
           if (!again.finite) return Inner::diverged;
-          merit0 = again.merit;
+          merit0 = st.merit = again.merit;
         }
         eta = eta_cap;
         for (int h = 0; h <= opt.max_halvings; ++h, eta *= Scalar(0.5)) {
@@ -271,7 +284,7 @@ class IlqSolver {
       violation = candidate_violation;
       const Sweep next = sweep_solution(spec, ws, service);
       if (!next.finite) return Inner::diverged;
-      merit0 = next.merit;
+      merit0 = st.merit = next.merit;
       if (change < tol_x) return Inner::converged;
     }
     return Inner::budget;
@@ -285,6 +298,8 @@ class IlqSolver {
     st = Stats{};
     st.warm_started = warm;
     st.input_error = validate(spec);
+    if (st.input_error == InputError::none && !options_valid(opt))
+      st.input_error = InputError::bad_parameter;
     if (st.input_error != InputError::none) {
       st.status = SolveStatus::invalid_input;
       ws.has_solution = false;
@@ -301,7 +316,7 @@ class IlqSolver {
     Scalar change = Scalar(0);
     bool rolled = rollout(spec, ws, ws.solution, Scalar(0), opt.divergence_bound, kAnyChange,
                           service, change);
-    if (warm && (!rolled || change > opt.trust_radius)) {
+    if (warm && (!rolled || change > opt.trust_radius || !multipliers_usable(spec, ws))) {
       st.warm_dropped = true;
       warm = false;
       cold_start(spec, ws, opt, service);
@@ -345,7 +360,8 @@ class IlqSolver {
         st.stop = StopReason::diverged;
         break;
       }
-      Scalar merit0 = start.merit;
+      Scalar merit0 = st.merit = start.merit;
+      if (outer == 0) ws.best_merit = merit0;  // the best so far is the start
       const Inner inner =
           inner_solve(spec, ws, opt, deadline, service, merit0, violation, tol_inner, polishing);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
@@ -442,8 +458,11 @@ class IlqSolver {
               excess(opt, max_violation(spec, ws.solution, 1, static_cast<Rows*>(nullptr)).max)))) {
       ws.solution = ws.best;
       ws.gain = ws.best_gain;
+      st.merit = ws.best_merit;
     } else if (!finite) {
       st.status = SolveStatus::diverged;
+      st.max_violation = std::numeric_limits<Scalar>::infinity();
+      st.merit = std::numeric_limits<Scalar>::infinity();
       ws.has_solution = false;
       return;
     }

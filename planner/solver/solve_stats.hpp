@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <limits>
 
 #include "planner/core/status.hpp"
 
@@ -20,10 +21,15 @@ struct SolveStats {
   bool warm_started = false;
   bool warm_dropped = false;  // the warm strategy's rollout left the trust region: solved cold
   StopReason stop = StopReason::none;  // what ended the iteration
-  Scalar max_violation = Scalar(0);  // max over rows and steps 1..K of c (<= 0 feasible)
+  // Max over rows and steps 1..K of c (<= 0 feasible); infinite when the
+  // solve returned no plan.
+  Scalar max_violation = std::numeric_limits<Scalar>::infinity();
   int worst_row = -1;
   int worst_step = -1;
-  Scalar merit = Scalar(0);  // squared feedback first-order residual at the returned iterate
+  // The squared feedback first-order residual at the returned plan;
+  // infinite when none was measured there (no plan, or the plan is the
+  // start). Nothing in the stats is ever NaN.
+  Scalar merit = std::numeric_limits<Scalar>::infinity();
   // The last accepted step: its largest state change (m, rad, m/s) and its
   // feed-forward scale eta. `converged` means last_change < tol_x, and
   // while polishing eta may be as small as 1/8, so the full step

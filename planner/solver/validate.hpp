@@ -7,6 +7,7 @@
 #include "planner/core/static_for.hpp"
 #include "planner/core/status.hpp"
 #include "planner/solver/game_spec.hpp"
+#include "planner/solver/options.hpp"
 
 namespace vigil::planner {
 
@@ -20,7 +21,13 @@ InputError validate(const Spec& spec) {
     return InputError::bad_parameter;
   if (!spec.input_weight.allFinite() || (spec.input_weight.array() < Scalar(0)).any())
     return InputError::bad_parameter;
-  if (!std::isfinite(spec.state_regularisation) || !std::isfinite(spec.control_regularisation))
+  // The regularisation damps the step; a negative one would undo the
+  // curvature it is added to.
+  if (!(spec.state_regularisation >= Scalar(0)) || !std::isfinite(spec.state_regularisation) ||
+      !(spec.control_regularisation >= Scalar(0)) || !std::isfinite(spec.control_regularisation))
+    return InputError::bad_parameter;
+  if (spec.num_terms < 0 || spec.num_terms > Spec::kMaxTerms || spec.num_rows < 0 ||
+      spec.num_rows > Spec::kMaxRows)
     return InputError::bad_parameter;
   // R_ii + regularisation must be positive for every player's best response to exist.
   if (((spec.input_weight.array() + spec.control_regularisation) <= Scalar(0)).any())
@@ -56,8 +63,33 @@ InputError validate(const Spec& spec) {
     if ((row.kind == RowKind::steer_min || row.kind == RowKind::steer_max) &&
         !P::has_steering[row.owner])
       return InputError::bad_parameter;
+    // The row is the bound the solve enforces; the lane's half width is
+    // what a solution file and the SIL report as that bound. One number.
+    if (row.kind == RowKind::lane && row.bound != spec.lanes[row.owner].half_width_m)
+      return InputError::bad_lane;
   }
   return InputError::none;
+}
+
+// The iteration's own settings: counts that can run, positive tolerances
+// and penalties, growth factors above 1. A NaN anywhere fails.
+template <typename Scalar>
+bool options_valid(const SolverOptions<Scalar>& o) {
+  const auto positive = [](Scalar v) { return v > Scalar(0) && std::isfinite(v); };
+  const auto non_negative = [](Scalar v) { return v >= Scalar(0) && std::isfinite(v); };
+  return o.max_iterations >= 0 && o.max_inner_iterations >= 1 && o.max_outer_iterations >= 1 &&
+         o.max_halvings >= 0 && o.max_damping_increases >= 0 && positive(o.damping_min) &&
+         positive(o.damping_growth) && o.damping_growth > Scalar(1) && o.trust_radius > Scalar(0) &&
+         non_negative(o.step_violation_slack) && positive(o.step_violation_factor) &&
+         o.step_violation_factor >= Scalar(1) && positive(o.tol_x) &&
+         positive(o.polish_step_floor) && o.polish_step_floor <= Scalar(1) &&
+         positive(o.tol_x_loose) && non_negative(o.tol_merit) && non_negative(o.tol_constraint) &&
+         non_negative(o.constraint_backoff) && non_negative(o.backoff_below) &&
+         positive(o.inner_tolerance_factor) && positive(o.mu_initial) &&
+         positive(o.mu_initial_own) && positive(o.mu_growth) && o.mu_growth > Scalar(1) &&
+         positive(o.mu_max) && o.mu_max >= o.mu_initial && o.mu_max >= o.mu_initial_own &&
+         positive(o.violation_shrink) && o.violation_shrink <= Scalar(1) &&
+         positive(o.divergence_bound) && non_negative(o.settle_rate_per_s);
 }
 
 }  // namespace vigil::planner

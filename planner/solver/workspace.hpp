@@ -42,6 +42,7 @@ struct Workspace {
   Trajectory<P> best;       // least-violating iterate seen
   std::array<Gain<P>, K> best_gain;
   Scalar best_violation = Scalar(0);
+  Scalar best_merit = Scalar(0);  // SolveStats::merit at `best`
 
   std::array<std::array<Scalar, kRows>, K + 1> lambda;  // multipliers, one per row and step
   std::array<Scalar, kRows> mu;                         // penalty, one per row

@@ -64,7 +64,7 @@ nlohmann::json solution_json(const char* scenario, double t_adv_s, const Spec& s
     j["substeps"] = spec.discretisation.substeps;
   j["t_adv"] = t_adv_s;
   j["players"] = players_json(spec, std::make_index_sequence<P::N>{});
-  const bool finite = st.status != planner::SolveStatus::invalid_input &&
+  const bool finite = st.status != planner::SolveStatus::invalid_input && ws.has_solution &&
                       planner::strategy_is_finite(ws.solution, ws.gain) &&
                       std::isfinite(double(st.max_violation));
   const planner::SolveStatus status = finite ? st.status : planner::SolveStatus::diverged;

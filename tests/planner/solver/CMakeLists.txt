@@ -11,6 +11,10 @@ target_link_libraries(vigil-test-no-heap PRIVATE vigil_test_support)
 # Bad input, divergence and deadlines: clear status, nothing non-finite out.
 vigil_test(vigil-test-bad-input solver bad_input_test.cpp)
 
+# The stats describe the plan returned: its merit, no plan when there is none,
+# warm multipliers that cannot be carried.
+vigil_test(vigil-test-solve-stats solver solve_stats_test.cpp)
+
 if(VIGIL_LONG_TESTS)
   # Same input, bit-identical output (cold, warm, reused workspace).
   vigil_test(vigil-test-determinism solver determinism_test.cpp)

@@ -2,7 +2,8 @@
 // radius, empty or zero-length lanes, T_adv outside [0, T], divergence and
 // deadlines. Each gives a clear status, no crash, and nothing non-finite out
 // (status.hpp: invalid_input is rejected before solving; initial_state_violates
-// is a note on an accepted game whose status can then only be infeasible).
+// is a note on an accepted game, which is infeasible unless its plan is back
+// inside every bound from step 1 on).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -130,9 +131,99 @@ TEST(BadInput, BadParametersAreRejected) {
   expect_rejected(*spec, InputError::bad_parameter);
 }
 
+// Every other number of the game that the solve divides by, adds to a
+// Hessian or indexes with.
+TEST(BadInput, EveryNonFiniteOrOutOfRangeGameNumberIsRejected) {
+  struct Case {
+    const char* what;
+    void (*apply)(Spec&);
+    InputError why;
+  };
+  const Case cases[] = {
+      {"NaN input weight", [](Spec& g) { g.input_weight(1) = kNaN; }, InputError::bad_parameter},
+      {"negative input weight", [](Spec& g) { g.input_weight(2) = -1; }, InputError::bad_parameter},
+      {"NaN state regularisation", [](Spec& g) { g.state_regularisation = kNaN; },
+       InputError::bad_parameter},
+      {"negative state regularisation", [](Spec& g) { g.state_regularisation = -0.5; },
+       InputError::bad_parameter},
+      // R + regularisation is still positive; a negative damping is not one.
+      {"negative control regularisation", [](Spec& g) { g.control_regularisation = -1; },
+       InputError::bad_parameter},
+      {"Inf control regularisation", [](Spec& g) { g.control_regularisation = kInf; },
+       InputError::bad_parameter},
+      {"NaN wheelbase", [](Spec& g) { std::get<0>(g.models).wheelbase_m = kNaN; },
+       InputError::bad_parameter},
+      {"zero wheelbase", [](Spec& g) { std::get<1>(g.models).wheelbase_m = 0; },
+       InputError::bad_parameter},
+      {"NaN term reference", [](Spec& g) { g.terms[1].ref = kNaN; }, InputError::bad_parameter},
+      {"negative term count", [](Spec& g) { g.num_terms = -1; }, InputError::bad_parameter},
+      {"term count past the array", [](Spec& g) { g.num_terms = Spec::kMaxTerms + 1; },
+       InputError::bad_parameter},
+      {"row count past the array", [](Spec& g) { g.num_rows = Spec::kMaxRows + 1; },
+       InputError::bad_parameter},
+      {"NaN lane x", [](Spec& g) { g.lanes[1].points[0](0) = kNaN; }, InputError::bad_lane},
+      {"Inf lane y", [](Spec& g) { g.lanes[0].points[1](1) = kInf; }, InputError::bad_lane},
+      // The row is what the solve enforces, the half width what files and
+      // the SIL report: they must be one number.
+      {"lane row bound unlike the lane's half width",
+       [](Spec& g) { g.lanes[0].half_width_m += 0.5; }, InputError::bad_lane},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    Spec& spec = benign();
+    c.apply(spec);
+    expect_rejected(spec, c.why);
+  }
+}
+
+// The iteration's settings are checked like the game: a NaN tolerance
+// would never pass a test, a zero trust radius never take a step.
+TEST(BadInput, BadSolverOptionsAreRejected) {
+  struct Case {
+    const char* what;
+    void (*apply)(SolverOptions<double>&);
+  };
+  const Case cases[] = {
+      {"NaN tol_constraint", [](SolverOptions<double>& o) { o.tol_constraint = kNaN; }},
+      {"zero trust radius", [](SolverOptions<double>& o) { o.trust_radius = 0; }},
+      {"NaN trust radius", [](SolverOptions<double>& o) { o.trust_radius = kNaN; }},
+      {"no inner iteration", [](SolverOptions<double>& o) { o.max_inner_iterations = 0; }},
+      {"negative budget", [](SolverOptions<double>& o) { o.max_iterations = -1; }},
+      {"mu that does not grow", [](SolverOptions<double>& o) { o.mu_growth = 1; }},
+      {"cap below the first mu", [](SolverOptions<double>& o) { o.mu_max = 1; }},
+      {"zero tol_x", [](SolverOptions<double>& o) { o.tol_x = 0; }},
+      {"step floor above 1", [](SolverOptions<double>& o) { o.polish_step_floor = 2; }},
+      {"Inf divergence bound", [](SolverOptions<double>& o) { o.divergence_bound = kInf; }},
+  };
+  auto& ws = workspace();
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    SolverOptions<double> opt;
+    c.apply(opt);
+    const auto& st = Solver::solve(benign(), ws, opt);
+    EXPECT_EQ(st.status, SolveStatus::invalid_input);
+    EXPECT_EQ(st.input_error, InputError::bad_parameter);
+    EXPECT_FALSE(ws.has_solution);
+  }
+  EXPECT_EQ(Solver::solve(benign(), ws, SolverOptions<double>{}).status, SolveStatus::converged);
+}
+
+// x_0 a little past the ego's speed limit (10 m/s): the note says it
+// started outside, and the plan, back inside from step 1, is converged.
+TEST(BadInput, StartJustOutsideABoundCanStillConverge) {
+  auto& ws = workspace();
+  Spec& spec = benign();
+  spec.x0(3) = 10.005;  // ego speed, m/s
+  const auto& st = Solver::solve(spec, ws, SolverOptions<double>{});
+  EXPECT_EQ(st.input_error, InputError::initial_state_violates);
+  EXPECT_EQ(st.status, SolveStatus::converged);
+  EXPECT_LE(test::plan_violation(spec, ws.solution), SolverOptions<double>().tol_constraint);
+}
+
 // Inside the proximity radius at k = 0: the game is accepted (x_0 is a
-// measurement, not a mistake) but cannot be won; status.hpp documents
-// "status can only be infeasible" with the note initial_state_violates.
+// measurement, not a mistake) but cannot be won: nobody gets 5 m apart
+// in one step, so the plan breaks the row at step 1 and the status is
+// infeasible, with the note initial_state_violates.
 // Cases: 4.24 m apart (d_prox = 5), same lane 2 m apart, same point.
 TEST(BadInput, StartInsideProximityRadiusIsInfeasibleNotAnError) {
   struct Case {

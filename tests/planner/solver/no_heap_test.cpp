@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"
@@ -141,6 +142,33 @@ TEST(NoHeap, SolveWithDeadlineAllocatesNothing) {
   const Counters c = region.disarm();
   expect_none(c);
   EXPECT_EQ(st.status, SolveStatus::deadline);
+}
+
+// The intersection (N = 3) is the game whose backward pass takes all three
+// LQ forms: coupled while a proximity row to the left turner is broken,
+// on the ego-pedestrian group, and player by player after the last
+// coupling. Its benign-prediction cold start rolls out lane-keeping
+// controllers first. Budgets of a few iterations keep the sanitizer build
+// quick; the first iterations are the coupled ones.
+TEST(NoHeap, IntersectionSolvesFromEitherColdStartAllocateNothing) {
+  using ISpec = scenario::IntersectionSpec<double, 150>;
+  using ISolver = IlqSolver<ISpec>;
+  static ISolver::WS ws;
+  static ISpec spec = scenario::intersection<double, 150>(steps_before(0.5, 0.1));
+  for (const ColdStart start : {ColdStart::settle, ColdStart::others_keep_lanes}) {
+    SolverOptions<double> opt;
+    opt.max_iterations = 6;
+    opt.cold_start = start;
+    NoHeapRegion region;
+    const int cold_iterations = ISolver::solve(spec, ws, opt).iterations;
+    spec.x0 = ws.solution.x[1];
+    shift_solution(spec, ws, 1);
+    ISolver::resolve(spec, ws, opt);
+    const Counters c = region.disarm();
+    expect_none(c);
+    EXPECT_EQ(cold_iterations, 6);
+    spec = scenario::intersection<double, 150>(steps_before(0.5, 0.1));
+  }
 }
 
 TEST(NoHeap, RejectedInputAllocatesNothing) {

@@ -50,7 +50,8 @@ TEST(RecedingHorizon, BenignGameAlwaysConvergesWithFewIterations) {
 // honest (constraints met), and re-solves are cheap. The plans' x[1] may
 // itself violate a row slightly (the least-violating plan of an infeasible
 // game steers past 0.6 rad at step 1), so many re-solves then carry
-// input_error initial_state_violates and can only be infeasible.
+// input_error initial_state_violates and end infeasible unless the plan
+// meets every row from step 1 on.
 // Measured (solver of commit 0b1246c): cold infeasible after 119
 // iterations; warm all infeasible, mean 11.2 (max 82). Trust-region solver:
 // cold max_iterations (400); warm 199 infeasible + 1 max_iterations, mean

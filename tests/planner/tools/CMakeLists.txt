@@ -53,6 +53,11 @@ add_test(NAME vigil-solve.intersection-scenario-file-solves-like-the-builtin
 # The oncoming car's lane moved 1.5 m outward, and the ego starting 5 m further back.
 add_test(NAME vigil-solve.edited-scenario-file-changes-the-plan
   COMMAND sh -c "${edit} '${scenarios}/oncoming.json' '${out}/on-edited-scenario.json' 'players.1.lane.points_m=[[-3.0,1000.0],[-3.0,-1000.0]]' 'players.0.x0.1=-20.0' && '${solve}' --scenario-file '${out}/on-edited-scenario.json' --t-adv 0 --max-iterations 20 --out '${out}/on-edited.json' && '${solve}' --scenario oncoming --t-adv 0 --max-iterations 20 --out '${out}/on-unedited.json' && ${compare} differ '${out}/on-unedited.json' '${out}/on-edited.json' && /usr/bin/python3 -c \"import json,sys; x=json.load(open('${out}/on-edited.json'))['x'][0]; sys.exit(0 if x[1] == -20.0 else 'x0 p_y is %r, not -20' % x[1])\"")
+# A start at 1e5 m/s leaves the bounded region in the first rollout: the
+# file says diverged and carries no plan (no zeros posing as one).
+add_test(NAME vigil-solve.diverged-solve-writes-no-plan
+  COMMAND sh -c "${edit} '${scenarios}/oncoming.json' '${out}/runaway-scenario.json' 'players.0.x0.3=1e5' && '${solve}' --scenario-file '${out}/runaway-scenario.json' --t-adv 0 --out '${out}/runaway.json' && ${check} '${out}/runaway.json' --expect-status diverged")
+set_tests_properties(vigil-solve.diverged-solve-writes-no-plan PROPERTIES LABELS unit)
 set_tests_properties(vigil-solve.oncoming-scenario-file-solves-like-the-builtin
   vigil-solve.intersection-scenario-file-solves-like-the-builtin
   vigil-solve.edited-scenario-file-changes-the-plan PROPERTIES LABELS solver)

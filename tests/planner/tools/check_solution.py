@@ -55,6 +55,10 @@ def main():
     if want and d["status"] != want:
         fail(f"status {d['status']}, expected {want}")
     if d["status"] == "diverged":
+        # No plan: nothing that describes one may be in the file.
+        for key in ("x", "u", "P", "max_constraint_violation", "costs", "merit"):
+            if key in d:
+                fail(f"a diverged solve's file has {key}")
         return
     K, dt = d["steps"], d["dt"]
     x, u, P = d["x"], d["u"], d["P"]
