@@ -2,6 +2,8 @@
 // Arm semihosting (BKPT 0xAB): text to, exit codes and the command line
 // from the debugger or QEMU (-semihosting-config enable=on). Without a
 // host attached the BKPT faults, so only images run under one may call it.
+#include "hal/fault.hpp"
+
 namespace vigil::hal::baremetal::semihosting {
 
 // SYS_WRITE0: a NUL-terminated string, written as is.
@@ -12,8 +14,8 @@ void write0(const char* text);
 [[noreturn]] void exit(int code);
 
 // The status of a run that a fault or the watchdog ended, after a line
-// starting "vigil: fault: ".
-constexpr int kFaultExitCode = 99;
+// starting "vigil: fault: ": every target's (hal/fault.hpp).
+constexpr int kFaultExitCode = hal::kFaultExitCode;
 
 // SYS_GET_CMDLINE into `buffer` (NUL-terminated); the length, or -1 when
 // the host has none or it does not fit.
