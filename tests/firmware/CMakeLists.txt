@@ -57,3 +57,32 @@ if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
   set_tests_properties(firmware-host-bad-argument PROPERTIES LABELS "target"
     PASS_REGULAR_EXPRESSION "bad argument '--cycles'")
 endif()
+
+# The Linux targets' timer watchdog, tested as the M7's board watchdog is
+# (tests/target): a loop that stops kicking is ended by it with a line and
+# exit code 99, after the kicks it did get; one that keeps kicking never
+# sees it. Also under the sanitizers, whose runtime must leave the handler
+# its SIGALRM, and under qemu-aarch64, which emulates the timer and the
+# signal. A watchdog that never fires leaves the hung loop spinning: the
+# timeout makes that a failure in seconds (the hung run takes 0.25 s).
+add_executable(vigil-timer-watchdog timer_watchdog_main.cpp)
+target_link_libraries(vigil-timer-watchdog PRIVATE vigil_hal_posix vigil_freestanding
+                                                   vigil_warnings)
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+set(timer_watchdog ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-timer-watchdog>)
+add_test(NAME posix-watchdog-ends-a-hung-loop
+  COMMAND ${expect_failure} --status 99 "^vigil: fault: watchdog expired" ${timer_watchdog} hang)
+# ... and only after the kicks stopped.
+add_test(NAME posix-watchdog-waits-for-the-kicks-to-stop
+  COMMAND ${expect_failure} --status 99 "^watchdog: kicked for 200 ms, now hanging"
+          ${timer_watchdog} hang)
+add_test(NAME posix-watchdog-kicked-never-fires COMMAND ${timer_watchdog} kick)
+set_tests_properties(posix-watchdog-kicked-never-fires PROPERTIES
+  PASS_REGULAR_EXPRESSION "never fired" FAIL_REGULAR_EXPRESSION "fault"
+  RUN_SERIAL TRUE)  # 30 ms of margin on the real clock: not beside another test
+# The process's SIGALRM has one owner.
+add_test(NAME posix-watchdog-refuses-a-second
+  COMMAND ${expect_failure} --status 2 "SIGALRM already has a handler" ${timer_watchdog} twice)
+set_tests_properties(posix-watchdog-ends-a-hung-loop posix-watchdog-waits-for-the-kicks-to-stop
+  posix-watchdog-kicked-never-fires posix-watchdog-refuses-a-second PROPERTIES
+  LABELS target TIMEOUT 30)
