@@ -9,7 +9,9 @@
 #include "hal/dds/telemetry_link.hpp"
 #include "hal/posix/posix_clock.hpp"
 #include "hal/posix/stdout_console.hpp"
+#include "hal/posix/timer_watchdog.hpp"
 #include "hal/software_watchdog.hpp"
+#include "hal/tee_watchdog.hpp"
 #include "planner/prebuilt/kernels.hpp"
 
 namespace {
@@ -65,13 +67,28 @@ int main(int argc, char** argv) {
     ++a;
   }
   vigil::hal::posix::PosixClock clock;
-  vigil::hal::SoftwareWatchdog watchdog(clock, 2 * cfg.replan_period_us);
+  // Two replan periods, as on the M7: a cycle starts at most ~100.6 ms
+  // after the last. The timer ends a run whose loop stops kicking it; the
+  // software watchdog measures the gaps for the last line.
+  const vigil::hal::Micros watchdog_us = 2 * cfg.replan_period_us;
+  vigil::hal::posix::TimerWatchdog ending;
+  if (!ending.open(watchdog_us)) {
+    std::fprintf(stderr, "vigil-firmware-host: %s\n", ending.error());
+    return 2;
+  }
+  vigil::hal::SoftwareWatchdog gaps(clock, watchdog_us);
+  vigil::hal::TeeWatchdog watchdog(ending, gaps);
   vigil::hal::dds::TelemetryLink link;
   if (telemetry && !link.open("vigil-firmware-host", domain)) return 2;
   vigil::hal::posix::StdoutConsole console;
   const int code = g_run.run(clock, watchdog, link.sink(), console, opt, cfg);
+  // Flushing the link to its subscribers may take longer than the timeout.
+  if (!ending.stop()) {
+    std::fprintf(stderr, "vigil-firmware-host: %s\n", ending.error());
+    return 2;
+  }
   link.close(g_run.loop().counters());
-  std::printf("watchdog kicks=%u longest_gap_ms=%.1f expiries=%u\n", watchdog.kicks(),
-              double(watchdog.longest_gap_us()) * 1e-3, watchdog.expiries());
+  std::printf("watchdog kicks=%u longest_gap_ms=%.1f expiries=%u\n", gaps.kicks(),
+              double(gaps.longest_gap_us()) * 1e-3, gaps.expiries());
   return code;
 }

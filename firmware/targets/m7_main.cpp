@@ -10,6 +10,7 @@
 #include "hal/baremetal/systick_clock.hpp"
 #include "hal/null_telemetry.hpp"
 #include "hal/software_watchdog.hpp"
+#include "hal/tee_watchdog.hpp"
 
 namespace {
 
@@ -39,19 +40,6 @@ Arguments arguments_from_command_line() {
   return out;
 }
 
-// The board's watchdog ends a run whose loop stops kicking it; the software
-// one measures the gaps for the last line.
-struct Watchdogs final : vigil::hal::Watchdog {
-  Watchdogs(const vigil::hal::Clock& clock, vigil::hal::Micros timeout_us)
-      : board(timeout_us), gaps(clock, timeout_us) {}
-  vigil::hal::baremetal::CmsdkWatchdog board;
-  vigil::hal::SoftwareWatchdog gaps;
-  void kick() override {
-    board.kick();
-    gaps.kick();
-  }
-};
-
 }  // namespace
 
 int main() {
@@ -60,7 +48,11 @@ int main() {
   hal::baremetal::SemihostingConsole console;
   // Two replan periods: a cycle starts at most 100.6 ms after the last.
   constexpr hal::Micros kWatchdogUs = 200000;
-  Watchdogs watchdog(clock, kWatchdogUs);
+  // The board's watchdog ends a run whose loop stops kicking it; the
+  // software one measures the gaps for the last line.
+  hal::baremetal::CmsdkWatchdog board(kWatchdogUs);
+  hal::SoftwareWatchdog gaps(clock, kWatchdogUs);
+  hal::TeeWatchdog watchdog(board, gaps);
   hal::NullTelemetry telemetry;
   const Arguments args = arguments_from_command_line();
   firmware::RunOptions opt;
@@ -83,10 +75,8 @@ int main() {
   const int code = g_run.run(clock, watchdog, telemetry, console, opt, cfg);
   firmware::TextLine line;
   line.str("stack used ").integer(long(vigil_stack_used_bytes())).str(" of ");
-  line.integer(long(vigil_stack_size_bytes()))
-      .str(" B; watchdog kicks ")
-      .integer(watchdog.gaps.kicks());
-  line.str(" longest gap ").fixed(double(watchdog.gaps.longest_gap_us()) * 1e-3, 1).str(" ms");
+  line.integer(long(vigil_stack_size_bytes())).str(" B; watchdog kicks ").integer(gaps.kicks());
+  line.str(" longest gap ").fixed(double(gaps.longest_gap_us()) * 1e-3, 1).str(" ms");
   console.write(line.str("\n").c_str());
   return code;
 }
