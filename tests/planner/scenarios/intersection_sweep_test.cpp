@@ -13,32 +13,34 @@ using namespace vigil::planner;
 using Spec = scenario::IntersectionSpec<double, 150>;
 using Solver = IlqSolver<Spec>;
 
+static Spec g_spec;  // the game of the last solve_at
+
 const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
-  static Spec spec;
+  Spec& spec = g_spec;
   spec = scenario::intersection<double, 150>(steps_before(t_adv_s, 0.1));
   return Solver::solve(spec, ws, SolverOptions<double>{});
 }
 
 TEST(IntersectionSweep, TAdv0ConvergesKeepingSixMetres) {
   static Solver::WS ws;
-  const auto& st = solve_at(0.0, ws);
-  vigil::test::expect_status(st, SolveStatus::converged);
+  solve_at(0.0, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
 TEST(IntersectionSweep, TAdv0p5ConvergesKeepingSixMetres) {
   static Solver::WS ws;
-  const auto& st = solve_at(0.5, ws);
-  vigil::test::expect_status(st, SolveStatus::converged);
+  solve_at(0.5, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
 
 TEST(IntersectionSweep, TAdv1ConvergesKeepingSixMetres) {
   static Solver::WS ws;
-  const auto& st = solve_at(1.0, ws);
-  vigil::test::expect_status(st, SolveStatus::converged);
+  solve_at(1.0, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }

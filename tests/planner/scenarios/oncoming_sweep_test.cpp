@@ -22,23 +22,26 @@ using namespace vigil::planner;
 using Spec = scenario::OncomingSpec<double, 150>;
 using Solver = IlqSolver<Spec>;
 
+static Spec g_spec;  // the game of the last solve_at
+
 const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
-  static Spec spec;
+  Spec& spec = g_spec;
   spec = scenario::oncoming<double, 150>(steps_before(t_adv_s, 0.1));
   return Solver::solve(spec, ws, SolverOptions<double>{});
 }
 
 TEST(OncomingSweep, TAdv0ConvergesAndPassesFiveMetresClear) {
   static Solver::WS ws;
-  const auto& st = solve_at(0.0, ws);
-  vigil::test::expect_status(st, SolveStatus::converged);
+  solve_at(0.0, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 5.0 - 1e-3);
 }
 
 TEST(OncomingSweep, DISABLED_TAdv2p5ConvergesFeasible) {
   static Solver::WS ws;
-  vigil::test::expect_status(solve_at(2.5, ws), SolveStatus::converged);
+  solve_at(2.5, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
 }
 
 // What the solver guarantees at 2.5 s: an honest status and a finite plan.
@@ -57,7 +60,8 @@ TEST(OncomingSweep, TAdv2p5EndsUnconvergedWithAFinitePlan) {
 
 TEST(OncomingSweep, TAdv5IsInfeasible) {
   static Solver::WS ws;
-  vigil::test::expect_status(solve_at(5.0, ws), SolveStatus::infeasible);
+  solve_at(5.0, ws);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::infeasible);
 }
 
 // The defensive response where the games have equilibria: the longer the
@@ -72,8 +76,8 @@ TEST(OncomingSweep, EgoSwervesEarlierAsTAdvGrows) {
   static Solver::WS ws;
   double last = -1e300;
   for (double t : {0.0, 0.5, 1.0, 1.5}) {
-    const auto& st = solve_at(t, ws);
-    vigil::test::expect_status(st, SolveStatus::converged);
+    solve_at(t, ws);
+    vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
     const double offset_m = ws.solution.x[20](0);
     EXPECT_GT(offset_m, last) << "T_adv " << t << " s";
     last = offset_m;
