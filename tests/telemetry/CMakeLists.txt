@@ -3,6 +3,9 @@
 find_package(Threads REQUIRED)
 vigil_test(vigil-test-spsc-ring unit spsc_ring_test.cpp)
 target_link_libraries(vigil-test-spsc-ring PRIVATE vigil_hal Threads::Threads)
+# SIL's tee between its record and the link (no DDS needed).
+vigil_test(vigil-test-tee-telemetry telemetry tee_telemetry_test.cpp)
+target_link_libraries(vigil-test-tee-telemetry PRIVATE vigil_hal)
 
 if(NOT TARGET vigil_dds)
   return()
