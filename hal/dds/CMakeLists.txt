@@ -39,8 +39,11 @@ set(VIGIL_DDS_LOOPBACK_URI "file://${CMAKE_CURRENT_SOURCE_DIR}/loopback.xml" CAC
 # sanitizer build, which runs none of its tests (tests/telemetry).
 if(NOT VIGIL_SANITIZE)
   find_package(nlohmann_json REQUIRED)
-  add_executable(vigil-monitor monitor/monitor_main.cpp monitor/monitor_state.cpp
-                               monitor/record.cpp)
-  target_link_libraries(vigil-monitor PRIVATE vigil_dds vigil_planner nlohmann_json::nlohmann_json
-                                              vigil_warnings)
+  # What the monitor makes of the samples (view, record lines), apart from
+  # its main so that tests/telemetry can feed it samples without DDS.
+  add_library(vigil_monitor_core STATIC monitor/monitor_state.cpp monitor/record.cpp)
+  target_link_libraries(vigil_monitor_core PUBLIC vigil_dds vigil_planner nlohmann_json::nlohmann_json
+                                           PRIVATE vigil_warnings)
+  add_executable(vigil-monitor monitor/monitor_main.cpp)
+  target_link_libraries(vigil-monitor PRIVATE vigil_monitor_core vigil_warnings)
 endif()

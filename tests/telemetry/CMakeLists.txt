@@ -31,6 +31,12 @@ endfunction()
 
 vigil_dds_test(vigil-test-dds-link telemetry dds_link_test.cpp)
 
+# What the monitor shows and records, fed samples directly (no DDS).
+if(TARGET vigil_monitor_core)
+  vigil_test(vigil-test-monitor telemetry monitor_test.cpp)
+  target_link_libraries(vigil-test-monitor PRIVATE vigil_monitor_core)
+endif()
+
 # The loop on the fake HAL into the live link: no heap on the loop thread
 # (both presets, like tests/firmware's no-heap test).
 vigil_dds_test(vigil-test-loop-no-heap-dds firmware loop_no_heap_dds_test.cpp)

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     // --once: a moment for the other topics' history to arrive too.
     if (o.once && state.has_status() && first_status == Clock::time_point{}) first_status = now;
     if (o.once && state.has_status() && now - first_status >= std::chrono::milliseconds(300)) {
-      std::fputs(state.snapshot(shown_domain, sub.publishers()).c_str(), stdout);
+      std::fputs(state.snapshot(shown_domain, sub.publishers(), now).c_str(), stdout);
       break;
     }
     const int publishers = sub.publishers();
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
     if (o.view && now - last_view >= std::chrono::milliseconds(o.refresh_ms)) {
       last_view = now;
       std::fputs("\033[H\033[2J", stdout);  // home, clear: refresh in place
-      std::fputs(state.snapshot(shown_domain, publishers).c_str(), stdout);
+      std::fputs(state.snapshot(shown_domain, publishers, now).c_str(), stdout);
       std::fflush(stdout);
     }
   }

@@ -1,6 +1,7 @@
 #include "hal/dds/monitor/monitor_state.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
@@ -62,13 +63,21 @@ std::string event_detail(const vigil_telemetry_Event& e) {
 
 std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s,
                                       Clock::time_point rx) {
+  const std::uint64_t restarts = status_seq_.restarts;
   const std::uint32_t missing = status_seq_.see(s.seq);
   if (missing > 0) last_gap_ = format("%u status samples lost before seq %u", missing, s.seq);
+  // A new run's loop clock starts again: a rate over both runs is nonsense.
+  if (status_seq_.restarts != restarts) recent_.clear();
   last_ = s;
+  last_rx_ = rx;
   // A cycle without a solve repeats the last solve's fields: count each solve once.
   if (s.solved) {
     if (s.solve_stop < stops_.size()) ++stops_[s.solve_stop];
-    solve_ms_.push_back(s.solve_us * 1e-3);
+    // Before the first deadline-bound solve, a solve is INIT's start-up one.
+    if (s.counters.solves == 0)
+      startup_solve_ms_ = s.solve_us * 1e-3;
+    else
+      solve_ms_.push_back(s.solve_us * 1e-3);
   }
   recent_.emplace_back(s.time_us, rx);
   if (recent_.size() > kRecent) recent_.pop_front();
@@ -86,7 +95,7 @@ std::uint32_t MonitorState::on_event(const vigil_telemetry_Event& e) {
 void MonitorState::on_plan(const vigil_telemetry_PlannedTrajectory& p) { plan_seq_.see(p.seq); }
 void MonitorState::on_states(const vigil_telemetry_VehicleState& v) { states_seq_.see(v.seq); }
 
-std::string MonitorState::snapshot(int domain, int publishers) const {
+std::string MonitorState::snapshot(int domain, int publishers, Clock::time_point now) const {
   std::string out = format("vigil-monitor  domain %s  publishers %d\n",
                            domain < 0 ? "default" : std::to_string(domain).c_str(), publishers);
   if (!has_status()) return out + "waiting for status samples...\n";
@@ -101,26 +110,37 @@ std::string MonitorState::snapshot(int domain, int publishers) const {
     loop_hz = dt_loop > 0 ? n / dt_loop : 0;
     rx_hz = dt_rx > 0 ? n / dt_rx : 0;
   }
+  const double age_s = std::chrono::duration<double>(now - last_rx_).count();
   out += format("mode        %-10s seq %u  t %.1f s  cycles %u\n", mode_name(s.mode), s.seq,
                 double(s.time_us) * 1e-6, c.cycles);
+  if (age_s > kStaleAfterS)
+    out += format("STALE       no status for %.1f s: every value below is from then\n", age_s);
   out += format("cycle rate  %.1f Hz (loop clock)  %.1f Hz received\n", loop_hz, rx_hz);
-  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu solves)  last %.2f ms\n",
+  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu solves)  last %.2f ms",
                 percentile(solve_ms_, 0.5), percentile(solve_ms_, 0.99), percentile(solve_ms_, 1.0),
                 solve_ms_.size(), s.solve_us * 1e-3);
+  out += startup_solve_ms_ < 0 ? std::string("\n")
+                               : format("  start-up %.2f ms (no deadline)\n", startup_solve_ms_);
   // What ended the solve, where the status alone does not say it.
   const std::string status = planner::to_string(planner::SolveStatus(s.solve_status));
   const std::string stop = planner::to_string(planner::StopReason(s.solve_stop));
   const std::string outcome = stop == status ? status : status + " (stop: " + stop + ")";
-  out += format("plan        %s%s, %u iterations, max violation %.3g, min separation %.2f m%s\n",
+  // The solver says +inf when its solve returned no plan (diverged,
+  // invalid input): no number to show, and the costs are not a plan's.
+  const std::string violation = std::isfinite(s.max_violation)
+                                    ? format("max violation %.3g", s.max_violation)
+                                    : std::string("no plan returned");
+  out += format("plan        %s%s, %u iterations, %s, min separation %.2f m%s\n",
                 s.solved ? "" : "no solve this cycle; the last: ", outcome.c_str(),
-                unsigned(s.iterations), s.max_violation, s.min_separation_m,
+                unsigned(s.iterations), violation.c_str(), s.min_separation_m,
                 s.plan_fresh ? "" : " (not fresh)");
   out += format(
       "deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks "
       "%u\n",
       c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
-  out += format("telemetry   drops %u  link-down cycles %u\n", c.telemetry_drops,
-                c.telemetry_down_cycles);
+  // Drops: refused by the publisher's ring; lost: taken, then not written.
+  out += format("telemetry   drops %u  lost behind the link %u  link-down cycles %u\n",
+                c.telemetry_drops, c.telemetry_lost, c.telemetry_down_cycles);
   out += format(
       "received    status %llu (lost %llu in %llu gaps)  events %llu (lost %llu)  plans %llu  "
       "states %llu\n",

@@ -16,6 +16,11 @@ namespace vigil::monitor {
 
 using Clock = std::chrono::steady_clock;
 
+// A view whose newest status is older than this says STALE: statuses come
+// at 10 Hz (100 Hz in the benchmark), so a second without one is a run
+// that ended, hung or lost its link, whatever its last mode said.
+inline constexpr double kStaleAfterS = 1.0;
+
 class MonitorState {
  public:
   // Each returns the samples missing before this one (a gap), 0 if none.
@@ -25,8 +30,9 @@ class MonitorState {
   void on_states(const vigil_telemetry_VehicleState& v);
 
   bool has_status() const { return status_seq_.received > 0; }
-  // The terminal view: a block of lines, newest values.
-  std::string snapshot(int domain, int publishers) const;
+  // The terminal view at `now`: a block of lines, newest values, and how
+  // old the newest status is.
+  std::string snapshot(int domain, int publishers, Clock::time_point now) const;
   // One line for scripts, printed at exit.
   std::string summary() const;
 
@@ -36,8 +42,15 @@ class MonitorState {
  private:
   vigil_telemetry_PlannerStatus last_{};
   SeqTracker status_seq_, event_seq_, plan_seq_, states_seq_;
-  std::vector<double> solve_ms_;  // every solved status received: the run's percentiles
-  std::deque<std::pair<std::uint64_t, Clock::time_point>> recent_;  // loop time, arrival
+  Clock::time_point last_rx_{};
+  // Every deadline-bound solve received: the run's percentiles. INIT's
+  // start-up solve runs on its iteration budget with no deadline (the
+  // loop's solve counters leave it out too), so it is shown apart.
+  std::vector<double> solve_ms_;
+  double startup_solve_ms_ = -1;  // < 0: not received
+  // Loop time and arrival of the newest statuses of the current publisher
+  // run (a restarted run's clock starts again).
+  std::deque<std::pair<std::uint64_t, Clock::time_point>> recent_;
   std::deque<vigil_telemetry_Event> events_;                        // newest last
   std::string last_gap_;
   // Statuses received by what ended their solve (planner::StopReason).
