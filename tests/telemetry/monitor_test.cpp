@@ -1,13 +1,15 @@
-// vigil-monitor's view, fed samples without DDS: what the people
+// vigil-monitor's view and record, fed samples without DDS: what the people
 // watching a run read must not be wrong or look live when it is not.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstring>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "hal/dds/monitor/monitor_state.hpp"
+#include "hal/dds/monitor/record.hpp"
 
 namespace vigil::monitor {
 namespace {
@@ -86,6 +88,33 @@ TEST(MonitorView, AnInfiniteViolationSaysNoPlan) {
   const std::string v = m.snapshot(0, 1, Clock::now());
   EXPECT_TRUE(has(v, "no plan returned")) << v;
   EXPECT_FALSE(has(v, "violation inf")) << v;
+}
+
+TEST(MonitorRecord, AnInfiniteViolationIsRecordedAsNoPlanWithoutItsCosts) {
+  auto s = status(4, 3, 1000);
+  s.max_violation = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = nlohmann::json::parse(record_line(s, 1.0));
+  EXPECT_FALSE(j.at("returned_plan").get<bool>());
+  EXPECT_TRUE(j.at("max_violation").is_null());
+  EXPECT_TRUE(j.at("cost").is_null());  // the solver's 0s are no plan's cost
+
+  const nlohmann::json ok = nlohmann::json::parse(record_line(status(5, 4, 1000), 1.1));
+  EXPECT_TRUE(ok.at("returned_plan").get<bool>());
+  EXPECT_DOUBLE_EQ(ok.at("max_violation").get<double>(), -0.01);
+  EXPECT_EQ(ok.at("cost"), nlohmann::json({1.5, 2.5}));
+}
+
+// Counts in a sample are not trusted as array bounds.
+TEST(MonitorRecord, CountsBeyondTheArraysAreClipped) {
+  auto s = status(0, 1, 1000);
+  s.players = 200;
+  EXPECT_EQ(nlohmann::json::parse(record_line(s, 0)).at("cost").size(),
+            std::size_t(vigil_telemetry_kMaxAgents));
+  vigil_telemetry_PlannedTrajectory p{};
+  p.players = 1;
+  p.knots = 255;
+  const nlohmann::json j = nlohmann::json::parse(record_line(p, 0));
+  EXPECT_EQ(j.at("agents").at(0).at("x_m").size(), std::size_t(vigil_telemetry_kPlanKnots));
 }
 
 }  // namespace

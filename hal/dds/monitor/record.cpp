@@ -1,5 +1,6 @@
 #include "hal/dds/monitor/record.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "hal/dds/monitor/monitor_state.hpp"
@@ -9,8 +10,29 @@ namespace vigil::monitor {
 
 using json = nlohmann::json;
 
+namespace {
+
+// JSON has no NaN or Inf and nlohmann writes them as null: say so once here,
+// where the one infinite value the link carries on purpose is handled.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// The sample's own counts are not trusted as bounds: a bad sample must not
+// make the record read past its arrays.
+int bounded(int n, int max) { return n < 0 ? 0 : n > max ? max : n; }
+
+}  // namespace
+
 std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
   const vigil_telemetry_LoopCounters& c = s.counters;
+  // The solver's max violation is +inf when the solve returned no plan;
+  // then the costs are not a plan's either (the solver leaves them 0).
+  const bool returned_plan = std::isfinite(s.max_violation);
+  json cost = nullptr;
+  if (returned_plan) {
+    cost = json::array();
+    for (int i = 0; i < bounded(s.players, vigil_telemetry_kMaxAgents); ++i)
+      cost.push_back(number(s.cost[i]));
+  }
   json j = {{"topic", "status"},
             {"rx_s", rx_s},
             {"seq", s.seq},
@@ -22,9 +44,10 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
             {"plan_fresh", s.plan_fresh},
             {"solve_us", s.solve_us},
             {"iterations", s.iterations},
-            {"max_violation", s.max_violation},
-            {"cost", std::vector<double>(s.cost, s.cost + s.players)},
-            {"min_separation_m", s.min_separation_m}};
+            {"returned_plan", returned_plan},
+            {"max_violation", number(s.max_violation)},
+            {"cost", cost},
+            {"min_separation_m", number(s.min_separation_m)}};
   j["counters"] = {
       {"cycles", c.cycles},
       {"solves", c.solves},
@@ -69,10 +92,11 @@ std::string record_line(const vigil_telemetry_Event& e, double rx_s) {
 
 std::string record_line(const vigil_telemetry_PlannedTrajectory& p, double rx_s) {
   json agents = json::array();
-  for (int i = 0; i < p.players && i < vigil_telemetry_kMaxAgents; ++i) {
+  const int knots = bounded(p.knots, vigil_telemetry_kPlanKnots);
+  for (int i = 0; i < bounded(p.players, vigil_telemetry_kMaxAgents); ++i) {
     const vigil_telemetry_AgentPlan& a = p.agent[i];
-    agents.push_back({{"x_m", std::vector<double>(a.x_m, a.x_m + p.knots)},
-                      {"y_m", std::vector<double>(a.y_m, a.y_m + p.knots)},
+    agents.push_back({{"x_m", std::vector<double>(a.x_m, a.x_m + knots)},
+                      {"y_m", std::vector<double>(a.y_m, a.y_m + knots)},
                       {"adv_s", {a.adv_begin_s, a.adv_end_s}}});
   }
   return json{{"topic", "plan"},
@@ -88,10 +112,10 @@ std::string record_line(const vigil_telemetry_PlannedTrajectory& p, double rx_s)
 
 std::string record_line(const vigil_telemetry_VehicleState& v, double rx_s) {
   json agents = json::array();
-  for (int i = 0; i < v.count && i < vigil_telemetry_kMaxAgents; ++i) {
+  for (int i = 0; i < bounded(v.count, vigil_telemetry_kMaxAgents); ++i) {
     const vigil_telemetry_AgentState& a = v.agent[i];
-    const int dim =
-        a.dim <= vigil_telemetry_kMaxAgentStates ? a.dim : vigil_telemetry_kMaxAgentStates;
+    const int dim = bounded(a.dim, vigil_telemetry_kMaxAgentStates);
+    // States as read, before validation: a NaN the loop rejected is null.
     agents.push_back(
         {{"stamp_us", a.stamp_us}, {"valid", a.valid}, {"x", std::vector<double>(a.x, a.x + dim)}});
   }
