@@ -98,7 +98,16 @@ add_test(NAME telemetry-monitor-once-snapshot
 set_tests_properties(telemetry-monitor-once-snapshot PROPERTIES LABELS telemetry TIMEOUT 60
   ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-126
   PASS_REGULAR_EXPRESSION "mode +ACTIVE .*cycle rate +[0-9.]+ Hz.*solve +p50 [0-9.]+ ms +p99 [0-9.]+ ms +max")
-# Bad command lines.
+# A record that cannot be written fails the monitor (exit 1) and says so.
+add_test(NAME telemetry-monitor-record-write-fails
+  COMMAND sh -c "\"$0\" --cycles 30 --telemetry --domain 127 >/dev/null 2>&1 & sleep 1; \"$1\" --domain 127 --until-done --wait 20 --no-view --record /dev/full; s=$?; wait; echo exit=$s"
+          ${fw} ${monitor})
+set_tests_properties(telemetry-monitor-record-write-fails PROPERTIES LABELS telemetry TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-127
+  PASS_REGULAR_EXPRESSION "writing /dev/full failed: the record is incomplete.*exit=1")
+# Bad command lines; --help is not one (exit 0).
 add_test(NAME telemetry-monitor-bad-argument COMMAND ${monitor} --domain banana)
 set_tests_properties(telemetry-monitor-bad-argument PROPERTIES LABELS telemetry
   PASS_REGULAR_EXPRESSION "bad argument '--domain'")
+add_test(NAME telemetry-monitor-help COMMAND ${monitor} --help)
+set_tests_properties(telemetry-monitor-help PROPERTIES LABELS telemetry)

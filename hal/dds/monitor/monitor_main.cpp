@@ -29,7 +29,9 @@ const char* kUsage =
     "s)\n"
     "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
     "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
-    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n";
+    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n"
+    "  exit: 0 done, 1 no data, DDS failed or the record could not be written, 2 bad "
+    "arguments\n";
 
 struct Options {
   long domain = -1;
@@ -46,12 +48,15 @@ bool number(const char* text, double lo, double hi, double& out) {
   return end != text && *end == '\0' && out >= lo && out <= hi;
 }
 
-bool parse(int argc, char** argv, Options& o) {
+bool parse(int argc, char** argv, Options& o, bool& help) {
   for (int a = 1; a < argc; ++a) {
     const std::string f = argv[a];
     const bool has = a + 1 < argc;
     double v = 0;
-    if (f == "--once") {
+    if (f == "--help" || f == "-h") {
+      help = true;
+      return true;
+    } else if (f == "--once") {
       o.once = true;
     } else if (f == "--until-done") {
       o.until_done = true;
@@ -82,7 +87,12 @@ bool parse(int argc, char** argv, Options& o) {
 int main(int argc, char** argv) {
   using vigil::monitor::Clock;
   Options o;
-  if (!parse(argc, argv, o)) return 2;
+  bool help = false;
+  if (!parse(argc, argv, o, help)) return 2;
+  if (help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   std::uint32_t domain = 0;
   const char* bad = nullptr;
   if (!vigil::hal::dds::resolve_domain(o.domain, domain, bad)) {
@@ -146,10 +156,22 @@ int main(int argc, char** argv) {
   bool seen_publisher = false;
   int exit_code = 0;
   Clock::time_point last_view{}, first_status{};
+  // A record that cannot be written (disk full) is a failed run for the
+  // script that asked for it, not a silently short file.
+  const auto record_failed = [&] {
+    if (!record.is_open() || record.good()) return false;
+    std::fprintf(stderr, "vigil-monitor: writing %s failed: the record is incomplete\n",
+                 o.record.c_str());
+    return true;
+  };
   while (!g_interrupted) {
     const int n = sub.poll(50, h);
     if (n < 0) {
       std::fprintf(stderr, "vigil-monitor: DDS read failed: %s\n", dds_strretcode(n));
+      exit_code = 1;
+      break;
+    }
+    if (record_failed()) {
       exit_code = 1;
       break;
     }
@@ -181,7 +203,10 @@ int main(int argc, char** argv) {
     }
   }
   if (o.once && !state.has_status()) exit_code = 1;
-  if (record.is_open()) record.flush();
+  if (record.is_open()) {
+    record.flush();
+    if (exit_code == 0 && record_failed()) exit_code = 1;
+  }
   std::printf("%s\n", state.summary().c_str());
   return exit_code;
 }
