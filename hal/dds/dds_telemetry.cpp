@@ -106,7 +106,7 @@ void DdsTelemetry::writer_thread() {
   // time), even after the writer lists it as matched: the reader's side of
   // the handshake (its first heartbeat) may not be done. So statuses and
   // events wait until kMatchSettleMs after the first match, bounded by
-  // kFirstMatchWaitMs and by the rings filling to half: waiting never drops
+  // the first-match wait (kFirstMatchWaitMs) and by the rings filling to half: waiting never drops
   // a frame, and with nobody listening the run only starts its writes later.
   using Clock = std::chrono::steady_clock;
   const Clock::time_point started = Clock::now();
@@ -128,7 +128,7 @@ void DdsTelemetry::writer_thread() {
                            now - matched_at >= std::chrono::milliseconds(kMatchSettleMs);
       reliable_open = settled || stopping || status_.size() >= kStatusRing / 2 ||
                       events_.size() >= kEventRing / 2 ||
-                      now - started >= std::chrono::milliseconds(kFirstMatchWaitMs);
+                      now - started >= std::chrono::milliseconds(first_match_wait_ms_);
     }
     const bool wrote = !hold_.load(std::memory_order_acquire) && drain_once(reliable_open);
     if (wrote) continue;

@@ -29,6 +29,11 @@ class DdsTelemetry final : public TelemetrySink {
   DdsTelemetry& operator=(const DdsTelemetry&) = delete;
   ~DdsTelemetry() { stop(); }
 
+  // Before start(): how long statuses and events wait for a first
+  // subscriber (tests hold them for as long as they need to look, so that
+  // a stalled machine cannot pass the wait before they do).
+  void set_first_match_wait_ms(int ms) { first_match_wait_ms_ = ms; }
+
   // Joins `domain` (DDS_DOMAIN_DEFAULT: the one CYCLONEDDS_URI names). On
   // failure returns false with Cyclone's reason in `error`; the sink stays
   // down (every publish refused, link_up() false) and the loop runs on.
@@ -67,6 +72,7 @@ class DdsTelemetry final : public TelemetrySink {
   std::atomic<bool> up_{false}, stop_{false}, hold_{false};
   std::atomic<std::uint64_t> status_written_{0}, events_written_{0}, write_errors_{0};
   std::atomic<int> max_subscribers_{0};
+  int first_match_wait_ms_ = kFirstMatchWaitMs;  // read by the writer thread it precedes
   std::int32_t participant_ = 0;  // dds_entity_t; 0: none
   std::int32_t writer_[4] = {0, 0, 0, 0};
   std::thread thread_;

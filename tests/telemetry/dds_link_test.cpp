@@ -86,21 +86,21 @@ TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
 }
 
 // A subscriber that is listening before the run starts must get the run's
-// first statuses live: they wait in the ring until it is matched.
+// first statuses live: they wait in the ring until it is matched. The wait
+// is lengthened well past anything this test takes, so that the check holds
+// however long the machine stalls the test (with the default 500 ms a
+// stalled test could only skip it).
 TEST(DdsLink, FirstStatusesWaitForTheFirstSubscriber) {
   hal::dds::DdsTelemetry pub;
   std::string error;
-  const auto t0 = std::chrono::steady_clock::now();
+  pub.set_first_match_wait_ms(60000);
   ASSERT_TRUE(pub.start(test_domain(), error)) << error;
   constexpr std::uint32_t kStatus = 5;
   for (std::uint32_t s = 0; s < kStatus; ++s) ASSERT_TRUE(pub.publish(status(s)));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  const bool within_wait = std::chrono::steady_clock::now() - t0 <
-                           std::chrono::milliseconds(hal::dds::DdsTelemetry::kFirstMatchWaitMs);
-  const std::uint64_t written_before = pub.status_written();
-  if (within_wait) {
-    EXPECT_EQ(written_before, 0u) << "written before anyone subscribed";
-  }
+  // Time for a writer thread that did not wait to have written them.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(pub.status_written(), 0u) << "written before anyone subscribed";
+  EXPECT_EQ(pub.status_queued(), kStatus);
   hal::dds::TelemetrySubscriber sub;
   ASSERT_TRUE(sub.start(test_domain(), error)) << error;
   Received got;
@@ -108,6 +108,7 @@ TEST(DdsLink, FirstStatusesWaitForTheFirstSubscriber) {
       << "received " << got.status.size();
   ASSERT_EQ(got.status.size(), kStatus);
   for (std::uint32_t s = 0; s < kStatus; ++s) EXPECT_EQ(got.status[s].seq, s);
+  EXPECT_EQ(pub.status_written(), kStatus);
 }
 
 // With nobody listening the wait is bounded: the statuses are written anyway.
