@@ -14,14 +14,8 @@ bool DdsTelemetry::start(std::uint32_t domain, std::string& error) {
   if (p < 0) return false;
   participant_ = p;
   for (int t = 0; t < kTopics; ++t) {
-    const TopicInfo& info = topic_info(Topic(t));
-    const dds_entity_t topic = dds_create_topic(p, info.type, info.name, nullptr, nullptr);
-    dds_qos_t* q = writer_qos(Topic(t));
-    const dds_entity_t w = topic < 0 ? topic : dds_create_writer(p, topic, q, nullptr);
-    dds_delete_qos(q);
+    const dds_entity_t w = create_writer(p, Topic(t), error);
     if (w < 0) {
-      error =
-          std::string("cannot create the DDS writer of ") + info.name + ": " + dds_strretcode(w);
       dds_delete(p);
       participant_ = 0;
       return false;

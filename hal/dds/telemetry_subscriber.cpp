@@ -39,15 +39,13 @@ bool TelemetrySubscriber::start(std::uint32_t domain, std::string& error) {
   participant_ = p;
   waitset_ = dds_create_waitset(p);
   for (int t = 0; t < kTopics; ++t) {
-    const TopicInfo& info = topic_info(Topic(t));
-    const dds_entity_t topic = dds_create_topic(p, info.type, info.name, nullptr, nullptr);
-    dds_qos_t* q = reader_qos(Topic(t));
-    const dds_entity_t r = topic < 0 ? topic : dds_create_reader(p, topic, q, nullptr);
-    dds_delete_qos(q);
+    const dds_entity_t r = create_reader(p, Topic(t), error);
     const dds_entity_t cond = r < 0 ? r : dds_create_readcondition(r, DDS_ANY_STATE);
-    if (cond < 0 || dds_waitset_attach(waitset_, cond, r) < 0) {
-      error = std::string("cannot create the DDS reader of ") + info.name + ": " +
-              dds_strretcode(cond < 0 ? cond : DDS_RETCODE_ERROR);
+    const dds_return_t attached = cond < 0 ? cond : dds_waitset_attach(waitset_, cond, r);
+    if (attached < 0) {
+      if (r >= 0)
+        error = std::string("cannot wait on the DDS reader of ") + topic_info(Topic(t)).name +
+                ": " + dds_strretcode(attached);
       dds_delete(p);
       participant_ = 0;
       return false;

@@ -16,6 +16,7 @@ const TopicInfo kTopicInfo[kTopics] = {
     {"vigil_vehicle_state", &vigil_telemetry_VehicleState_desc, false, 1, 4},
 };
 
+// A dds_create_qos() result; the caller deletes it.
 dds_qos_t* qos(Topic t, int depth) {
   const TopicInfo& info = kTopicInfo[int(t)];
   dds_qos_t* q = dds_create_qos();
@@ -35,11 +36,30 @@ dds_qos_t* qos(Topic t, int depth) {
   return q;
 }
 
+template <typename Create>
+dds_entity_t endpoint(dds_entity_t participant, Topic t, bool writer, std::string& error,
+                      Create&& create) {
+  const TopicInfo& info = kTopicInfo[int(t)];
+  const dds_entity_t topic = dds_create_topic(participant, info.type, info.name, nullptr, nullptr);
+  dds_qos_t* q = qos(t, writer ? info.writer_depth : info.reader_depth);
+  const dds_entity_t e = topic < 0 ? topic : create(participant, topic, q, nullptr);
+  dds_delete_qos(q);
+  if (e < 0)
+    error = std::string("cannot create the DDS ") + (writer ? "writer" : "reader") + " of " +
+            info.name + ": " + dds_strretcode(e);
+  return e;
+}
+
 }  // namespace
 
 const TopicInfo& topic_info(Topic t) { return kTopicInfo[int(t)]; }
-dds_qos_t* writer_qos(Topic t) { return qos(t, kTopicInfo[int(t)].writer_depth); }
-dds_qos_t* reader_qos(Topic t) { return qos(t, kTopicInfo[int(t)].reader_depth); }
+
+dds_entity_t create_writer(dds_entity_t participant, Topic t, std::string& error) {
+  return endpoint(participant, t, true, error, dds_create_writer);
+}
+dds_entity_t create_reader(dds_entity_t participant, Topic t, std::string& error) {
+  return endpoint(participant, t, false, error, dds_create_reader);
+}
 
 bool resolve_domain(long flag_value, std::uint32_t& domain, const char*& error) {
   error = nullptr;

@@ -26,9 +26,11 @@ struct TopicInfo {
 
 const TopicInfo& topic_info(Topic t);
 
-// dds_create_* results; the caller deletes the QoS.
-dds_qos_t* writer_qos(Topic t);
-dds_qos_t* reader_qos(Topic t);
+// The topic on `participant` and a writer or reader of it with the QoS
+// above, or < 0 with the reason in error (the link and its subscribers
+// create their endpoints the same way).
+dds_entity_t create_writer(dds_entity_t participant, Topic t, std::string& error);
+dds_entity_t create_reader(dds_entity_t participant, Topic t, std::string& error);
 
 // A participant on the domain, or < 0 with the reason in error (both the
 // link and its subscribers say the same thing when DDS cannot start).
