@@ -3,6 +3,9 @@
 find_package(Threads REQUIRED)
 vigil_test(vigil-test-spsc-ring unit spsc_ring_test.cpp)
 target_link_libraries(vigil-test-spsc-ring PRIVATE vigil_hal Threads::Threads)
+# SIL's tee between its record and the link (no DDS needed).
+vigil_test(vigil-test-tee-telemetry telemetry tee_telemetry_test.cpp)
+target_link_libraries(vigil-test-tee-telemetry PRIVATE vigil_hal)
 
 if(NOT TARGET vigil_dds)
   return()
@@ -27,6 +30,12 @@ function(vigil_dds_test name label)
 endfunction()
 
 vigil_dds_test(vigil-test-dds-link telemetry dds_link_test.cpp)
+
+# What the monitor shows and records, fed samples directly (no DDS).
+if(TARGET vigil_monitor_core)
+  vigil_test(vigil-test-monitor telemetry monitor_test.cpp)
+  target_link_libraries(vigil-test-monitor PRIVATE vigil_monitor_core)
+endif()
 
 # The loop on the fake HAL into the live link: no heap on the loop thread
 # (both presets, like tests/firmware's no-heap test).
@@ -89,7 +98,16 @@ add_test(NAME telemetry-monitor-once-snapshot
 set_tests_properties(telemetry-monitor-once-snapshot PROPERTIES LABELS telemetry TIMEOUT 60
   ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-126
   PASS_REGULAR_EXPRESSION "mode +ACTIVE .*cycle rate +[0-9.]+ Hz.*solve +p50 [0-9.]+ ms +p99 [0-9.]+ ms +max")
-# Bad command lines.
+# A record that cannot be written fails the monitor (exit 1) and says so.
+add_test(NAME telemetry-monitor-record-write-fails
+  COMMAND sh -c "\"$0\" --cycles 30 --telemetry --domain 127 >/dev/null 2>&1 & sleep 1; \"$1\" --domain 127 --until-done --wait 20 --no-view --record /dev/full; s=$?; wait; echo exit=$s"
+          ${fw} ${monitor})
+set_tests_properties(telemetry-monitor-record-write-fails PROPERTIES LABELS telemetry TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-127
+  PASS_REGULAR_EXPRESSION "writing /dev/full failed: the record is incomplete.*exit=1")
+# Bad command lines; --help is not one (exit 0).
 add_test(NAME telemetry-monitor-bad-argument COMMAND ${monitor} --domain banana)
 set_tests_properties(telemetry-monitor-bad-argument PROPERTIES LABELS telemetry
   PASS_REGULAR_EXPRESSION "bad argument '--domain'")
+add_test(NAME telemetry-monitor-help COMMAND ${monitor} --help)
+set_tests_properties(telemetry-monitor-help PROPERTIES LABELS telemetry)

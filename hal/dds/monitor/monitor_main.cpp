@@ -29,7 +29,9 @@ const char* kUsage =
     "s)\n"
     "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
     "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
-    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n";
+    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n"
+    "  exit: 0 done, 1 no data, DDS failed or the record could not be written, 2 bad "
+    "arguments\n";
 
 struct Options {
   long domain = -1;
@@ -46,12 +48,15 @@ bool number(const char* text, double lo, double hi, double& out) {
   return end != text && *end == '\0' && out >= lo && out <= hi;
 }
 
-bool parse(int argc, char** argv, Options& o) {
+bool parse(int argc, char** argv, Options& o, bool& help) {
   for (int a = 1; a < argc; ++a) {
     const std::string f = argv[a];
     const bool has = a + 1 < argc;
     double v = 0;
-    if (f == "--once") {
+    if (f == "--help" || f == "-h") {
+      help = true;
+      return true;
+    } else if (f == "--once") {
       o.once = true;
     } else if (f == "--until-done") {
       o.until_done = true;
@@ -82,7 +87,12 @@ bool parse(int argc, char** argv, Options& o) {
 int main(int argc, char** argv) {
   using vigil::monitor::Clock;
   Options o;
-  if (!parse(argc, argv, o)) return 2;
+  bool help = false;
+  if (!parse(argc, argv, o, help)) return 2;
+  if (help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   std::uint32_t domain = 0;
   const char* bad = nullptr;
   if (!vigil::hal::dds::resolve_domain(o.domain, domain, bad)) {
@@ -146,10 +156,22 @@ int main(int argc, char** argv) {
   bool seen_publisher = false;
   int exit_code = 0;
   Clock::time_point last_view{}, first_status{};
+  // A record that cannot be written (disk full) is a failed run for the
+  // script that asked for it, not a silently short file.
+  const auto record_failed = [&] {
+    if (!record.is_open() || record.good()) return false;
+    std::fprintf(stderr, "vigil-monitor: writing %s failed: the record is incomplete\n",
+                 o.record.c_str());
+    return true;
+  };
   while (!g_interrupted) {
     const int n = sub.poll(50, h);
     if (n < 0) {
       std::fprintf(stderr, "vigil-monitor: DDS read failed: %s\n", dds_strretcode(n));
+      exit_code = 1;
+      break;
+    }
+    if (record_failed()) {
       exit_code = 1;
       break;
     }
@@ -158,7 +180,7 @@ int main(int argc, char** argv) {
     // --once: a moment for the other topics' history to arrive too.
     if (o.once && state.has_status() && first_status == Clock::time_point{}) first_status = now;
     if (o.once && state.has_status() && now - first_status >= std::chrono::milliseconds(300)) {
-      std::fputs(state.snapshot(shown_domain, sub.publishers()).c_str(), stdout);
+      std::fputs(state.snapshot(shown_domain, sub.publishers(), now).c_str(), stdout);
       break;
     }
     const int publishers = sub.publishers();
@@ -176,12 +198,15 @@ int main(int argc, char** argv) {
     if (o.view && now - last_view >= std::chrono::milliseconds(o.refresh_ms)) {
       last_view = now;
       std::fputs("\033[H\033[2J", stdout);  // home, clear: refresh in place
-      std::fputs(state.snapshot(shown_domain, publishers).c_str(), stdout);
+      std::fputs(state.snapshot(shown_domain, publishers, now).c_str(), stdout);
       std::fflush(stdout);
     }
   }
   if (o.once && !state.has_status()) exit_code = 1;
-  if (record.is_open()) record.flush();
+  if (record.is_open()) {
+    record.flush();
+    if (exit_code == 0 && record_failed()) exit_code = 1;
+  }
   std::printf("%s\n", state.summary().c_str());
   return exit_code;
 }
