@@ -21,6 +21,10 @@ option(VIGIL_CAMPAIGN_TEST "The 160-run SIL campaign as a ctest test (label camp
 # find-root hides the host's CMake packages, see the same headers.
 find_path(VIGIL_EIGEN_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  include(toolchain/cortex-m7/check_flags.cmake)
+endif()
+
 add_library(vigil_warnings INTERFACE)
 target_compile_options(vigil_warnings INTERFACE -Wall -Wextra -Werror)
 

@@ -107,3 +107,24 @@ add_test(NAME vigil-m7-commands-wait-at-most-a-millisecond
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-m7> 60 90)
 set_tests_properties(vigil-m7-commands-wait-at-most-a-millisecond PROPERTIES LABELS target
   TIMEOUT 300)
+
+# The image's code generation (Thumb-2, FPv5 double precision, hard-float
+# ABI, no exceptions or RTTI) is the toolchain file's CMAKE_CXX_FLAGS_INIT,
+# which a CMAKE_CXX_FLAGS on the command line replaces. Such a configure
+# must stop naming the lost flags (toolchain/cortex-m7/check_flags.cmake),
+# not fail later in the assembler or the heap gate, or build soft-float
+# double.
+add_test(NAME vigil-m7-configure-refuses-lost-cpu-flags
+  COMMAND ${expect_failure} "lost the Cortex-M7 flags"
+          ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/lost-cpu-flags
+          -G ${CMAKE_GENERATOR} -DCMAKE_TOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}
+          -DCMAKE_BUILD_TYPE=Release -DVIGIL_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-g)
+# ... and so must one that kept the CPU but not the FPU and ABI.
+add_test(NAME vigil-m7-configure-refuses-soft-float-double
+  COMMAND ${expect_failure} "lost the Cortex-M7 flags"
+          ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/soft-float-double
+          -G ${CMAKE_GENERATOR} -DCMAKE_TOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}
+          -DCMAKE_BUILD_TYPE=Release -DVIGIL_BUILD_TESTS=OFF
+          "-DCMAKE_CXX_FLAGS=-mcpu=cortex-m7 -mthumb -fno-exceptions -fno-rtti")
+set_tests_properties(vigil-m7-configure-refuses-lost-cpu-flags
+  vigil-m7-configure-refuses-soft-float-double PROPERTIES LABELS target TIMEOUT 120)
