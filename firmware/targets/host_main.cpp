@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
         parse_number(argv[a + 1], 0, 4e9, v) && v == double(long(v))) {
       domain = long(v);
     } else if (std::strcmp(argv[a], "--cycles") == 0 && has_value &&
-               parse_number(argv[a + 1], 1, 1e6, v)) {
+               parse_number(argv[a + 1], 1, 1e6, v) && v == double(int(v))) {
+      // A count: 2.5 would otherwise run 2 cycles without a word.
       opt.cycles = int(v);
     } else if (std::strcmp(argv[a], "--t-adv") == 0 && has_value &&
                parse_number(argv[a + 1], 0, 15, v)) {

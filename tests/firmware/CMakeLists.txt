@@ -1,4 +1,5 @@
 # The planner loop on the fake HAL (label "firmware").
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
 function(vigil_firmware_test name)
   vigil_test(${name} firmware ${ARGN})
   target_link_libraries(${name} PRIVATE vigil_firmware)
@@ -53,9 +54,16 @@ if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
   set_tests_properties(firmware-host-reference PROPERTIES LABELS "target" RUN_SERIAL TRUE
     PASS_REGULAR_EXPRESSION "result mode=ACTIVE .* overruns=0 .*fallbacks=0")
   endif()
-  add_test(NAME firmware-host-bad-argument COMMAND vigil-firmware-host --cycles banana)
-  set_tests_properties(firmware-host-bad-argument PROPERTIES LABELS "target"
-    PASS_REGULAR_EXPRESSION "bad argument '--cycles'")
+  # A bad command line is exit code 2 with the usage (expect_failure checks
+  # the status, which PASS_REGULAR_EXPRESSION alone would not). A count of
+  # cycles must be a whole number: 2.5 ran 2 cycles.
+  set(firmware_host ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-host>)
+  add_test(NAME firmware-host-bad-argument
+    COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles banana)
+  add_test(NAME firmware-host-fractional-cycles
+    COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles 2.5)
+  set_tests_properties(firmware-host-bad-argument firmware-host-fractional-cycles PROPERTIES
+    LABELS "target")
 endif()
 
 # The Linux targets' timer watchdog, tested as the M7's board watchdog is
@@ -68,7 +76,6 @@ endif()
 add_executable(vigil-timer-watchdog timer_watchdog_main.cpp)
 target_link_libraries(vigil-timer-watchdog PRIVATE vigil_hal_posix vigil_freestanding
                                                    vigil_warnings)
-set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
 set(timer_watchdog ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-timer-watchdog>)
 add_test(NAME posix-watchdog-ends-a-hung-loop
   COMMAND ${expect_failure} --status 99 "^vigil: fault: watchdog expired" ${timer_watchdog} hang)
