@@ -2,14 +2,18 @@
 // watching a run read must not be wrong or look live when it is not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "hal/dds/monitor/monitor_state.hpp"
 #include "hal/dds/monitor/record.hpp"
+#include "hal/dds/monitor/solve_histogram.hpp"
 
 namespace vigil::monitor {
 namespace {
@@ -55,6 +59,66 @@ TEST(MonitorView, TheStartUpSolveIsNotAmongTheDeadlineBoundSolves) {
   EXPECT_TRUE(has(v, "max 1.18 ms  (2 solves)")) << v;
   EXPECT_TRUE(has(v, "start-up 19.31 ms (no deadline)")) << v;
   EXPECT_TRUE(has(m.summary(), "solves by stop: none 3")) << m.summary();  // every solve counted
+}
+
+// A day of a 10 Hz loop is ~1M solves: the monitor watching it must not
+// hold them all. 200k solves spread over 40 µs..60 ms (log-uniform, so
+// every octave the histogram has is used) and a few long outliers: the
+// percentiles stay within the stated 0.8 %, the max is exact, and the
+// memory held for them after 200k solves is what it was after 1k.
+TEST(MonitorView, SolvePercentilesStayWithinTheirResolutionInBoundedMemory) {
+  MonitorState m;
+  const Clock::time_point t0 = Clock::now();
+  m.on_status(status(0, 0, 25000), t0);  // INIT's: not among them
+  std::vector<double> exact_ms;
+  std::uint64_t lcg = 12345;
+  std::size_t bytes_after_1k = 0;
+  for (std::uint32_t i = 1; i <= 200000; ++i) {
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = double(lcg >> 11) * 0x1p-53;  // [0, 1)
+    std::uint32_t us = std::uint32_t(40.0 * std::pow(1500.0, u));
+    if (i % 50000 == 0) us = 180000 + i;  // rare long solves, the last one the max
+    exact_ms.push_back(us * 1e-3);
+    m.on_status(status(i, i, us), t0);
+    if (i == 1000) bytes_after_1k = m.solve_time_bytes();
+  }
+  ASSERT_EQ(m.solves(), exact_ms.size());
+  std::sort(exact_ms.begin(), exact_ms.end());
+  // The rank the view has always used: the sample round(p (n - 1)).
+  auto exact = [&](double p) {
+    return exact_ms[std::size_t(p * double(exact_ms.size() - 1) + 0.5)];
+  };
+  for (double p : {0.0, 0.01, 0.5, 0.9, 0.99, 0.999}) {
+    const double want = exact(p);
+    EXPECT_NEAR(m.solve_percentile_ms(p), want, want * 0.008) << "p" << p * 100;
+  }
+  EXPECT_DOUBLE_EQ(m.solve_percentile_ms(1.0), 380.0);  // exact: 180 ms + 200,000 µs
+  EXPECT_DOUBLE_EQ(m.solve_percentile_ms(1.0), exact_ms.back());
+  EXPECT_EQ(m.solve_time_bytes(), bytes_after_1k);
+  EXPECT_LE(m.solve_time_bytes(), std::size_t(16 * 1024));
+  const std::string v = m.snapshot(0, 1, t0);
+  EXPECT_TRUE(has(v, "max 380.00 ms  (200000 solves)")) << v;
+}
+
+// The histogram's edges: exact below 128 µs, every uint32 µs has a bin (no
+// overflow to lose), and within each bin's width the stated bound holds.
+TEST(SolveHistogram, IsExactBelow128UsAndBoundedAboveOverTheWholeRange) {
+  SolveHistogram h;
+  EXPECT_EQ(h.percentile_us(0.5), 0);  // none yet
+  for (std::uint32_t us : {0u, 5u, 127u}) h.add(us);
+  EXPECT_EQ(h.percentile_us(0.0), 0);
+  EXPECT_EQ(h.percentile_us(0.5), 5);
+  EXPECT_EQ(h.percentile_us(1.0), 127);
+  for (std::uint32_t us : {128u, 255u, 256u, 1183u, 999999u, UINT32_MAX - 1, UINT32_MAX}) {
+    SolveHistogram one, two;
+    one.add(us);
+    EXPECT_EQ(one.percentile_us(0.5), double(us)) << us;  // min = max = the sample
+    two.add(us);
+    two.add(UINT32_MAX);
+    two.add(0);
+    EXPECT_NEAR(two.percentile_us(0.5), double(us), us * SolveHistogram::kRelativeError) << us;
+  }
+  EXPECT_EQ(sizeof(SolveHistogram), sizeof(std::uint64_t) * (SolveHistogram::kBins + 2));
 }
 
 TEST(MonitorView, ShowsTheFramesLostBehindTheLink) {

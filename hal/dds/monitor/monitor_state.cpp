@@ -1,6 +1,5 @@
 #include "hal/dds/monitor/monitor_state.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -13,12 +12,6 @@ namespace {
 
 constexpr std::size_t kRecent = 50;  // statuses the cycle rate is measured over
 constexpr std::size_t kEvents = 8;   // events the view lists
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::size_t(p * double(v.size() - 1) + 0.5)];
-}
 
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 std::string format(const char* fmt, ...) {
@@ -77,7 +70,7 @@ std::uint32_t MonitorState::on_status(const vigil_telemetry_PlannerStatus& s,
     if (s.counters.solves == 0)
       startup_solve_ms_ = s.solve_us * 1e-3;
     else
-      solve_ms_.push_back(s.solve_us * 1e-3);
+      solve_us_.add(s.solve_us);
   }
   recent_.emplace_back(s.time_us, rx);
   if (recent_.size() > kRecent) recent_.pop_front();
@@ -116,9 +109,9 @@ std::string MonitorState::snapshot(int domain, int publishers, Clock::time_point
   if (age_s > kStaleAfterS)
     out += format("STALE       no status for %.1f s: every value below is from then\n", age_s);
   out += format("cycle rate  %.1f Hz (loop clock)  %.1f Hz received\n", loop_hz, rx_hz);
-  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%zu solves)  last %.2f ms",
-                percentile(solve_ms_, 0.5), percentile(solve_ms_, 0.99), percentile(solve_ms_, 1.0),
-                solve_ms_.size(), s.solve_us * 1e-3);
+  out += format("solve       p50 %.2f ms  p99 %.2f ms  max %.2f ms  (%llu solves)  last %.2f ms",
+                solve_percentile_ms(0.5), solve_percentile_ms(0.99), solve_percentile_ms(1.0),
+                (unsigned long long)solves(), s.solve_us * 1e-3);
   out += startup_solve_ms_ < 0 ? std::string("\n")
                                : format("  start-up %.2f ms (no deadline)\n", startup_solve_ms_);
   // What ended the solve, where the status alone does not say it.

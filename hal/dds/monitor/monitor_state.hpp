@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <deque>
 #include <string>
-#include <vector>
 
 #include "hal/dds/monitor/seq_tracker.hpp"
+#include "hal/dds/monitor/solve_histogram.hpp"
 #include "planner/core/status.hpp"
 #include "vigil_telemetry.h"
 
@@ -38,6 +38,11 @@ class MonitorState {
 
   const SeqTracker& status_seq() const { return status_seq_; }
   const SeqTracker& event_seq() const { return event_seq_; }
+  // The deadline-bound solves' times (solve_histogram.hpp: to within 0.8 %).
+  std::uint64_t solves() const { return solve_us_.count(); }
+  double solve_percentile_ms(double p) const { return solve_us_.percentile_us(p) * 1e-3; }
+  // Memory held for them: fixed, however long the run (no heap).
+  std::size_t solve_time_bytes() const { return sizeof solve_us_; }
 
  private:
   vigil_telemetry_PlannerStatus last_{};
@@ -46,7 +51,7 @@ class MonitorState {
   // Every deadline-bound solve received: the run's percentiles. INIT's
   // start-up solve runs on its iteration budget with no deadline (the
   // loop's solve counters leave it out too), so it is shown apart.
-  std::vector<double> solve_ms_;
+  SolveHistogram solve_us_;
   double startup_solve_ms_ = -1;  // < 0: not received
   // Loop time and arrival of the newest statuses of the current publisher
   // run (a restarted run's clock starts again).
