@@ -105,9 +105,42 @@ add_test(NAME telemetry-monitor-record-write-fails
 set_tests_properties(telemetry-monitor-record-write-fails PROPERTIES LABELS telemetry TIMEOUT 60
   ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}" RESOURCE_LOCK dds-domain-127
   PASS_REGULAR_EXPRESSION "writing /dev/full failed: the record is incomplete.*exit=1")
-# Bad command lines; --help is not one (exit 0).
-add_test(NAME telemetry-monitor-bad-argument COMMAND ${monitor} --domain banana)
-set_tests_properties(telemetry-monitor-bad-argument PROPERTIES LABELS telemetry
-  PASS_REGULAR_EXPRESSION "bad argument '--domain'")
+# Bad command lines: exit 2 with the flag, the value and what it takes
+# (as vigil-sil says it), before any DDS. A domain past 232 overflows the
+# default RTPS ports, which DDS would refuse later with exit 1. --help is
+# not one (exit 0).
+set(expect_failure ${PROJECT_SOURCE_DIR}/tests/support/expect_failure.sh)
+set(domain_range "expected a DDS domain id, a whole number in \\[0, 232\\]")
+foreach(case "--domain banana|bad value 'banana' for --domain: ${domain_range}"
+             "--domain 300|bad value '300' for --domain: ${domain_range}"
+             "--domain 233|bad value '233' for --domain: ${domain_range}"
+             "--domain -1|bad value '-1' for --domain: ${domain_range}"
+             "--domain 1.5|bad value '1.5' for --domain: ${domain_range}"
+             "--domain|--domain needs a value"
+             "--duration 0|bad value '0' for --duration: expected seconds in \\[0.01, 10000000\\]"
+             "--wait nan|bad value 'nan' for --wait: expected seconds in \\[0.01, 100000\\]"
+             "--refresh-ms 5|bad value '5' for --refresh-ms: expected a whole number of milliseconds in \\[10, 60000\\]"
+             "--refresh-ms 20.5|bad value '20.5' for --refresh-ms: expected a whole number"
+             "--record|--record needs a value"
+             "--color|unknown argument '--color'")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 args)
+  list(GET parts 1 message)
+  string(MAKE_C_IDENTIFIER "${args}" id)
+  separate_arguments(arg_list UNIX_COMMAND "${args}")
+  add_test(NAME telemetry-monitor-rejects${id}
+    COMMAND ${expect_failure} --status 2 "^vigil-monitor: ${message}" ${monitor} --once --wait 1 ${arg_list})
+  set_tests_properties(telemetry-monitor-rejects${id} PROPERTIES LABELS telemetry TIMEOUT 30
+    ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI}")
+endforeach()
+# The domain from the environment is held to the same range.
+foreach(value banana 300)
+  add_test(NAME telemetry-monitor-rejects-env-domain-${value}
+    COMMAND ${expect_failure} --status 2
+            "^vigil-monitor: bad value '${value}' for VIGIL_DDS_DOMAIN: ${domain_range}"
+            ${monitor} --once --wait 1)
+  set_tests_properties(telemetry-monitor-rejects-env-domain-${value} PROPERTIES LABELS telemetry
+    TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${VIGIL_DDS_LOOPBACK_URI};VIGIL_DDS_DOMAIN=${value}")
+endforeach()
 add_test(NAME telemetry-monitor-help COMMAND ${monitor} --help)
 set_tests_properties(telemetry-monitor-help PROPERTIES LABELS telemetry)

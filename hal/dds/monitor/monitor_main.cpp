@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +30,7 @@ const char* kUsage =
     "s)\n"
     "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
     "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
-    "  --domain N    DDS domain (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n"
+    "  --domain N    DDS domain, 0..232 (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n"
     "  exit: 0 done, 1 no data, DDS failed or the record could not be written, 2 bad "
     "arguments\n";
 
@@ -42,41 +43,82 @@ struct Options {
   int refresh_ms = 500;
 };
 
+// DDS's default port mapping (RTPS: 7400 + 250 × domain + offsets) passes
+// port 65535 beyond domain 232, and Cyclone refuses such a participant. A
+// monitor without DDS has nothing to do, so an id past 232 is a bad
+// argument here (exit 2), not a DDS failure (exit 1); the publishers, which
+// run on with the link down, leave it to DDS instead.
+constexpr double kMaxDomain = 232;
+const char* const kDomainExpected = "a DDS domain id, a whole number in [0, 232]";
+
 bool number(const char* text, double lo, double hi, double& out) {
   char* end = nullptr;
   out = std::strtod(text, &end);
   return end != text && *end == '\0' && out >= lo && out <= hi;
 }
 
-bool parse(int argc, char** argv, Options& o, bool& help) {
+bool whole_number(const char* text, double lo, double hi, double& out) {
+  return number(text, lo, hi, out) && out == std::floor(out);
+}
+
+// Every bad value is named with its flag and what the flag takes, as
+// vigil-sil says it (sil_options.cpp), so a script's caller can fix it.
+bool parse(int argc, char** argv, Options& o, bool& help, std::string& error) {
   for (int a = 1; a < argc; ++a) {
     const std::string f = argv[a];
-    const bool has = a + 1 < argc;
-    double v = 0;
     if (f == "--help" || f == "-h") {
       help = true;
       return true;
     } else if (f == "--once") {
       o.once = true;
+      continue;
     } else if (f == "--until-done") {
       o.until_done = true;
+      continue;
     } else if (f == "--no-view") {
       o.view = false;
-    } else if (f == "--domain" && has && number(argv[a + 1], 0, 4e9, v) && v == double(long(v))) {
-      o.domain = long(v), ++a;
-    } else if (f == "--record" && has) {
-      o.record = argv[++a];
-    } else if (f == "--duration" && has && number(argv[a + 1], 0.01, 1e7, v)) {
-      o.duration_s = v, ++a;
-    } else if (f == "--wait" && has && number(argv[a + 1], 0.01, 1e5, v)) {
-      o.wait_s = v, ++a;
-    } else if (f == "--refresh-ms" && has && number(argv[a + 1], 10, 60000, v)) {
-      o.refresh_ms = int(v), ++a;
+      continue;
+    }
+    const bool has = a + 1 < argc;
+    const char* value = has ? argv[a + 1] : "";
+    auto need = [&](const char* what) {
+      error = has ? "bad value '" + std::string(value) + "' for " + f + ": expected " + what
+                  : f + " needs a value (" + what + ")";
+      return false;
+    };
+    double v = 0;
+    if (f == "--domain") {
+      if (!has || !whole_number(value, 0, kMaxDomain, v)) return need(kDomainExpected);
+      o.domain = long(v);
+    } else if (f == "--record") {
+      if (!has) return need("a file name");
+      o.record = value;
+    } else if (f == "--duration") {
+      if (!has || !number(value, 0.01, 1e7, v)) return need("seconds in [0.01, 10000000]");
+      o.duration_s = v;
+    } else if (f == "--wait") {
+      if (!has || !number(value, 0.01, 1e5, v)) return need("seconds in [0.01, 100000]");
+      o.wait_s = v;
+    } else if (f == "--refresh-ms") {
+      if (!has || !whole_number(value, 10, 60000, v))
+        return need("a whole number of milliseconds in [10, 60000]");
+      o.refresh_ms = int(v);
     } else {
-      std::fprintf(stderr, "vigil-monitor: bad argument '%s'%s\n%s", f.c_str(),
-                   has ? "" : " (or its value is missing)", kUsage);
+      error = "unknown argument '" + f + "'";
       return false;
     }
+    ++a;
+  }
+  // The environment's domain is a value like the flag's: the same range.
+  const char* env = std::getenv("VIGIL_DDS_DOMAIN");
+  if (o.domain < 0 && env && *env) {
+    double v = 0;
+    if (!whole_number(env, 0, kMaxDomain, v)) {
+      error =
+          "bad value '" + std::string(env) + "' for VIGIL_DDS_DOMAIN: expected " + kDomainExpected;
+      return false;
+    }
+    o.domain = long(v);
   }
   if (!isatty(STDOUT_FILENO)) o.view = false;  // no escape codes into files and pipes
   return true;
@@ -88,7 +130,11 @@ int main(int argc, char** argv) {
   using vigil::monitor::Clock;
   Options o;
   bool help = false;
-  if (!parse(argc, argv, o, help)) return 2;
+  std::string error;
+  if (!parse(argc, argv, o, help, error)) {
+    std::fprintf(stderr, "vigil-monitor: %s\n%s", error.c_str(), kUsage);
+    return 2;
+  }
   if (help) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -108,7 +154,6 @@ int main(int argc, char** argv) {
     }
   }
   vigil::hal::dds::TelemetrySubscriber sub;
-  std::string error;
   if (!sub.start(domain, error)) {
     std::fprintf(stderr, "vigil-monitor: %s\n", error.c_str());
     return 1;
