@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     double v = 0;
     const bool has_value = a + 1 < argc;
+    if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) {
+      usage();
+      return 0;
+    }
     if (std::strcmp(argv[a], "--telemetry") == 0) {
       telemetry = true;
       continue;

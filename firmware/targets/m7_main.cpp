@@ -17,26 +17,44 @@ namespace {
 vigil::firmware::OncomingRun<double, 150> g_run;  // all loop memory, in .bss
 
 // Semihosting command line "[cycles] [budget_ms]"; QEMU puts the image
-// name first. Missing or malformed numbers keep the defaults.
+// name first. Missing numbers keep the defaults; anything else is refused
+// (`bad` holds the offending word), as the host firmware refuses it.
 struct Arguments {
   int cycles = 60;
   int budget_ms = 0;  // 0: the loop's default
+  bool ok = true;
+  char bad[24] = "";
 };
 
 Arguments arguments_from_command_line() {
   Arguments out;
   char text[96];
   const int n = vigil::hal::baremetal::semihosting::command_line(text, sizeof text);
-  int numbers[2] = {0, 0}, found = 0;
-  for (int i = 0; i < n && found < 2;) {
+  constexpr int kMaxDigits = 6;  // up to 999,999 cycles or ms: no overflow
+  int found = 0;
+  bool image_name = true;
+  for (int i = 0; i < n;) {
     while (i < n && text[i] == ' ') ++i;
+    if (i == n) break;
+    const int start = i;
     int v = 0, digits = 0;
-    for (; i < n && text[i] >= '0' && text[i] <= '9'; ++i, ++digits) v = v * 10 + (text[i] - '0');
-    if (digits > 0 && (i == n || text[i] == ' ')) numbers[found++] = v;
+    for (; i < n && text[i] >= '0' && text[i] <= '9'; ++i, ++digits)
+      if (digits < kMaxDigits) v = v * 10 + (text[i] - '0');
+    const bool number = digits > 0 && digits <= kMaxDigits && (i == n || text[i] == ' ') && v > 0;
     while (i < n && text[i] != ' ') ++i;
+    if (image_name) {
+      image_name = false;
+      continue;
+    }
+    if (!number || found == 2) {
+      out.ok = false;
+      const int len = i - start < int(sizeof out.bad) - 1 ? i - start : int(sizeof out.bad) - 1;
+      for (int c = 0; c < len; ++c) out.bad[c] = text[start + c];
+      out.bad[len] = '\0';
+      return out;
+    }
+    (found++ == 0 ? out.cycles : out.budget_ms) = v;
   }
-  if (found >= 1 && numbers[0] > 0) out.cycles = numbers[0];
-  if (found >= 2 && numbers[1] > 0) out.budget_ms = numbers[1];
   return out;
 }
 
@@ -55,6 +73,14 @@ int main() {
   hal::TeeWatchdog watchdog(board, gaps);
   hal::NullTelemetry telemetry;
   const Arguments args = arguments_from_command_line();
+  if (!args.ok) {
+    firmware::TextLine line;
+    line.str("vigil-firmware-m7: bad argument '")
+        .str(args.bad)
+        .str("': expected [cycles] [budget_ms], whole numbers from 1 to 999999\n");
+    console.write(line.c_str());
+    return 2;
+  }
   firmware::RunOptions opt;
   opt.cycles = args.cycles;
   firmware::LoopConfig cfg;

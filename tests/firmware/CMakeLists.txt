@@ -62,8 +62,13 @@ if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
     COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles banana)
   add_test(NAME firmware-host-fractional-cycles
     COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles 2.5)
-  set_tests_properties(firmware-host-bad-argument firmware-host-fractional-cycles PROPERTIES
-    LABELS "target")
+  # Asked for, the usage is an answer, not an error: exit 0.
+  # (PASS_REGULAR_EXPRESSION alone would ignore the exit code.)
+  list(JOIN firmware_host " " firmware_host_line)
+  add_test(NAME firmware-host-help
+    COMMAND sh -c "${firmware_host_line} --help 2>&1 | grep -q '^usage: vigil-firmware-host' && ${firmware_host_line} --help > /dev/null 2>&1")
+  set_tests_properties(firmware-host-bad-argument firmware-host-fractional-cycles firmware-host-help
+    PROPERTIES LABELS "target")
 endif()
 
 # The Linux targets' timer watchdog, tested as the M7's board watchdog is

@@ -97,7 +97,7 @@ set_tests_properties(vigil-m7-firmware-matches-host PROPERTIES LABELS target TIM
 
 # Command ticks (10 ms) that fall inside a solve are served from the
 # solver's service calls every few steps of a sweep or rollout. Virtual time
-# counts instructions, so the lateness is the same on every run: 508 us at
+# counts instructions, so the lateness is the same on every run: 461 us at
 # most (before those calls, when only the polls between iterations served
 # them: 11.2 ms, and 58 ticks over a period late; 984 us before the final
 # cost pass and the loop's own rollouts called them). 1 ms is a tenth of
@@ -107,6 +107,18 @@ add_test(NAME vigil-m7-commands-wait-at-most-a-millisecond
           ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-m7> 60 90)
 set_tests_properties(vigil-m7-commands-wait-at-most-a-millisecond PROPERTIES LABELS target
   TIMEOUT 300)
+
+# A word that is not a count is refused before the loop starts (it was
+# silently the default before): exit 2, naming it.
+foreach(case "a-word=banana" "a-malformed-budget=60 9x" "a-third-number=60 90 5" "zero-cycles=0")
+  string(REGEX REPLACE "=.*" "" name "${case}")
+  string(REGEX REPLACE "^[^=]*=" "" bad "${case}")
+  separate_arguments(words UNIX_COMMAND "${bad}")
+  add_test(NAME vigil-m7-firmware-rejects-${name}
+    COMMAND ${expect_failure} --status 2 "^vigil-firmware-m7: bad argument '"
+            ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:vigil-firmware-m7> ${words})
+  set_tests_properties(vigil-m7-firmware-rejects-${name} PROPERTIES LABELS target TIMEOUT 60)
+endforeach()
 
 # The image's code generation (Thumb-2, FPv5 double precision, hard-float
 # ABI, no exceptions or RTTI) is the toolchain file's CMAKE_CXX_FLAGS_INIT,
