@@ -21,8 +21,10 @@ vigil::firmware::OncomingRun<double, 150> g_run;  // all loop memory, static
 void usage() {
   std::fprintf(stderr,
                "usage: vigil-firmware-host [--cycles N] [--t-adv SECONDS] [--budget-ms MS]\n"
-               "                           [--telemetry [--domain N]]\n"
+               "                           [--watchdog-ms MS] [--telemetry [--domain N]]\n"
                "  runs the oncoming game closed-loop at 10 Hz replanning, 100 Hz commands;\n"
+               "  --watchdog-ms: a loop that goes this long without a kick is ended\n"
+               "    (exit 99; default two replan periods, 200 ms)\n"
                "  --telemetry publishes status, events, plans and states over DDS\n");
 }
 
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   vigil::firmware::LoopConfig cfg;
   bool telemetry = false;
   long domain = -1;
+  long watchdog_ms = 0;  // 0: two replan periods
   for (int a = 1; a < argc; ++a) {
     double v = 0;
     const bool has_value = a + 1 < argc;
@@ -63,6 +66,9 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[a], "--budget-ms") == 0 && has_value &&
                parse_number(argv[a + 1], 0.001, 1e4, v)) {
       cfg.solve_budget_us = vigil::hal::Micros(v * 1000);
+    } else if (std::strcmp(argv[a], "--watchdog-ms") == 0 && has_value &&
+               parse_number(argv[a + 1], 1, 6e4, v) && v == double(long(v))) {
+      watchdog_ms = long(v);
     } else {
       std::fprintf(stderr, "vigil-firmware-host: bad argument '%s'%s\n", argv[a],
                    has_value ? "" : " (or its value is missing)");
@@ -72,10 +78,13 @@ int main(int argc, char** argv) {
     ++a;
   }
   vigil::hal::posix::PosixClock clock;
-  // Two replan periods, as on the M7: a cycle starts at most ~100.6 ms
-  // after the last. The timer ends a run whose loop stops kicking it; the
-  // software watchdog measures the gaps for the last line.
-  const vigil::hal::Micros watchdog_us = 2 * cfg.replan_period_us;
+  // Two replan periods by default, as on the M7: a cycle starts at most
+  // ~100.6 ms after the last. Under an emulator (qemu-aarch64, ~25x slower)
+  // gaps reach ~130 ms, so its tests give more. The timer ends a run whose
+  // loop stops kicking it; the software watchdog measures the gaps for the
+  // last line.
+  const vigil::hal::Micros watchdog_us =
+      watchdog_ms > 0 ? vigil::hal::Micros(watchdog_ms) * 1000 : 2 * cfg.replan_period_us;
   vigil::hal::posix::TimerWatchdog ending;
   if (!ending.open(watchdog_us)) {
     std::fprintf(stderr, "vigil-firmware-host: %s\n", ending.error());

@@ -34,11 +34,13 @@ if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
   # Under qemu-aarch64 (user-mode emulation, ~25x slower than native) warm
   # solves take 55-95 ms and a cold one most of a second, so whether the run
   # ends in control measures the emulator, not the firmware: there the test
-  # asserts that the aarch64 loop runs its 60 cycles to a result line.
+  # asserts that the aarch64 loop runs its 60 cycles to a result line; its
+  # gaps between kicks reach ~130 ms there, so the watchdog gets 1 s.
   # Deadlines are asserted by tests/timing (host) and the icount-timed
   # Cortex-M7 image.
   if(CMAKE_CROSSCOMPILING)
-    add_test(NAME firmware-host-oncoming COMMAND vigil-firmware-host --cycles 60 --budget-ms 90)
+    add_test(NAME firmware-host-oncoming
+      COMMAND vigil-firmware-host --cycles 60 --budget-ms 90 --watchdog-ms 1000)
     set(expect "result mode=[A-Z_]+ min_separation_m=[0-9.]+ .* cycles=60 ")
   else()
     add_test(NAME firmware-host-oncoming COMMAND vigil-firmware-host --cycles 60)
@@ -62,12 +64,20 @@ if(TARGET vigil-firmware-host AND NOT VIGIL_SANITIZE)
     COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles banana)
   add_test(NAME firmware-host-fractional-cycles
     COMMAND ${expect_failure} --status 2 "bad argument '--cycles'" ${firmware_host} --cycles 2.5)
+  # The real binary's timer: a 1 ms watchdog cannot outlast a 100 ms cycle,
+  # so the run is ended after its first kick.
+  add_test(NAME firmware-host-watchdog-ends-a-loop-slower-than-it
+    COMMAND ${expect_failure} --status 99 "^vigil: fault: watchdog expired"
+            ${firmware_host} --cycles 5 --watchdog-ms 1)
+  add_test(NAME firmware-host-zero-watchdog
+    COMMAND ${expect_failure} --status 2 "bad argument '--watchdog-ms'" ${firmware_host} --watchdog-ms 0)
   # Asked for, the usage is an answer, not an error: exit 0.
   # (PASS_REGULAR_EXPRESSION alone would ignore the exit code.)
   list(JOIN firmware_host " " firmware_host_line)
   add_test(NAME firmware-host-help
     COMMAND sh -c "${firmware_host_line} --help 2>&1 | grep -q '^usage: vigil-firmware-host' && ${firmware_host_line} --help > /dev/null 2>&1")
-  set_tests_properties(firmware-host-bad-argument firmware-host-fractional-cycles firmware-host-help
+  set_tests_properties(firmware-host-bad-argument firmware-host-fractional-cycles
+    firmware-host-zero-watchdog firmware-host-watchdog-ends-a-loop-slower-than-it firmware-host-help
     PROPERTIES LABELS "target")
 endif()
 
