@@ -79,7 +79,10 @@ Record receding(Spec& spec) {
     run.max_warm_iterations = std::max(run.max_warm_iterations, st.iterations);
     ++run.count[int(st.status)];
     if (st.status == SolveStatus::converged && run.first_converged < 0) run.first_converged = r;
-    if (st.status == SolveStatus::converged && !(st.max_violation <= opt.tol_constraint))
+    // Judged on the plan itself, recomputed from math.md: the solver's own
+    // max_violation is what its status was decided on.
+    if (st.status == SolveStatus::converged &&
+        !(plan_violation_by_math_md(spec, ws) <= opt.tol_constraint))
       ++run.dishonest;
     if (run.first_converged >= 0)
       run.max_violation_after_first_converged =
