@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "../math_md_reference.hpp"
 #include "planner/core/status.hpp"
 #include "planner/solver/constraint_state.hpp"
 #include "planner/solver/game_spec.hpp"
@@ -43,49 +44,11 @@ double plan_violation(const Spec& spec, const Traj& plan) {
 // status was judged on, so checking the status against it could not fail.
 template <typename Spec, typename WS>
 double plan_violation_by_math_md(const Spec& spec, const WS& ws) {
-  using P = typename Spec::P;
-  using planner::RowKind;
   double worst = -1e300;
-  for (int k = 1; k <= P::K; ++k) {
-    const auto& x = ws.solution.x[k];
-    for (int r = 0; r < spec.num_rows; ++r) {
-      const auto& row = spec.rows[r];
-      const int o = P::state_offset[row.owner];
-      const Eigen::Vector2d p(x(o), x(o + 1));
-      double c = 0;
-      switch (row.kind) {
-        case RowKind::proximity: {
-          const int q = P::state_offset[row.other];
-          c = row.bound - std::hypot(x(o) - x(q), x(o + 1) - x(q + 1));
-          break;
-        }
-        case RowKind::lane: {
-          const auto& lane = spec.lanes[row.owner];
-          double d = 1e300;
-          for (int s = 0; s + 1 < lane.count; ++s) {
-            const Eigen::Vector2d a = lane.points[s], ab = lane.points[s + 1] - a;
-            const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-            d = std::min(d, (p - a - t * ab).norm());
-          }
-          c = d - row.bound;
-          break;
-        }
-        case RowKind::speed_min:
-          c = row.bound - x(o + 3);
-          break;
-        case RowKind::speed_max:
-          c = x(o + 3) - row.bound;
-          break;
-        case RowKind::steer_min:
-          c = -row.bound - x(o + 4);
-          break;
-        case RowKind::steer_max:
-          c = x(o + 4) - row.bound;
-          break;
-      }
-      worst = std::max(worst, c);
-    }
-  }
+  for (int k = 1; k <= Spec::P::K; ++k)
+    for (int r = 0; r < spec.num_rows; ++r)
+      worst =
+          std::max(worst, vigil::test::row_value_by_math_md(spec, spec.rows[r], ws.solution.x[k]));
   return worst;
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 
+#include "../math_md_reference.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/solver/game_spec.hpp"
 #include "planner/solver/step_models.hpp"
@@ -113,17 +114,6 @@ inline Eigen::Vector2d position(const State& x, int player) {
   return x.segment<2>(kStateOffset[player]);
 }
 
-// d_l(p): distance to the nearest point on any segment (math.md §3).
-inline double distance_to_lane(const planner::Polyline<double>& lane, const Eigen::Vector2d& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (int s = 0; s + 1 < lane.count; ++s) {
-    const Eigen::Vector2d a = lane.points[s], ab = lane.points[s + 1] - a;
-    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (p - a - t * ab).norm());
-  }
-  return best;
-}
-
 // One term's value at step k; math.md §4 decides activity from the term's
 // kind: adversarial only before T_adv, cooperative proximity only after.
 inline double reference_term(const Spec& spec, const planner::CostTerm<double>& t, int k,
@@ -152,26 +142,10 @@ inline double reference_term(const Spec& spec, const planner::CostTerm<double>& 
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-// c(x) of math.md §5; feasible means c <= 0.
+// c(x) of one row (math.md §5), <= 0 when met.
 inline double reference_constraint(const Spec& spec, const planner::ConstraintRow<double>& row,
                                    const State& x) {
-  using planner::RowKind;
-  const int o = kStateOffset[row.owner];
-  switch (row.kind) {
-    case RowKind::proximity:
-      return row.bound - (position(x, row.owner) - position(x, row.other)).norm();
-    case RowKind::lane:
-      return distance_to_lane(spec.lanes[row.owner], position(x, row.owner)) - row.bound;
-    case RowKind::speed_min:
-      return row.bound - x(o + 3);
-    case RowKind::speed_max:
-      return x(o + 3) - row.bound;
-    case RowKind::steer_min:
-      return -row.bound - x(o + kSteering);
-    case RowKind::steer_max:
-      return x(o + kSteering) - row.bound;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
+  return row_value_by_math_md(spec, row, x);
 }
 
 // 1/2 mu max(0, c + lambda/mu)^2 - lambda^2 / (2 mu)  (math.md §5).
