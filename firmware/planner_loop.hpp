@@ -16,6 +16,7 @@
 #include "firmware/perf_counters.hpp"
 #include "firmware/plan_frame.hpp"
 #include "firmware/safe_stop.hpp"
+#include "firmware/solve_codes.hpp"
 #include "hal/actuator.hpp"
 #include "hal/clock.hpp"
 #include "hal/telemetry.hpp"
@@ -519,8 +520,8 @@ class PlannerLoop {
     f.seq = status_seq_++;
     f.time_us = t;
     f.mode = modes_.mode();
-    f.solve_status = std::uint8_t(last_status_);
-    f.solve_stop = std::uint8_t(ws_.stats.stop);
+    f.solve_status = solve_code(last_status_);
+    f.solve_stop = stop_code(ws_.stats.stop);
     f.solved = solved_;
     f.plan_fresh = staged_;
     f.solve_us = last_solve_us_;

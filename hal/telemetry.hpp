@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "hal/clock.hpp"
+#include "hal/solve_codes.hpp"
 #include "hal/vehicle_state.hpp"
 
 namespace vigil::hal {
@@ -65,8 +66,8 @@ struct StatusFrame {
   std::uint32_t seq = 0;
   Micros time_us = 0;  // cycle start
   Mode mode = Mode::init;
-  std::uint8_t solve_status = 0;  // planner::SolveStatus
-  std::uint8_t solve_stop = 0;    // planner::StopReason: what ended that solve
+  SolveCode solve_status = SolveCode::converged;
+  StopCode solve_stop = StopCode::none;  // what ended that solve
   // This cycle called the solver. When it did not (SAFE_STOP, a rejected
   // input), the solve fields below are the last solve's.
   bool solved = false;

@@ -43,7 +43,7 @@ if(NOT VIGIL_SANITIZE)
   # its main so that tests/telemetry can feed it samples without DDS.
   add_library(vigil_monitor_core STATIC monitor/monitor_state.cpp monitor/record.cpp
                                         monitor/solve_histogram.cpp)
-  target_link_libraries(vigil_monitor_core PUBLIC vigil_dds vigil_planner nlohmann_json::nlohmann_json
+  target_link_libraries(vigil_monitor_core PUBLIC vigil_dds nlohmann_json::nlohmann_json
                                            PRIVATE vigil_warnings)
   add_executable(vigil-monitor monitor/monitor_main.cpp)
   target_link_libraries(vigil-monitor PRIVATE vigil_monitor_core vigil_warnings)

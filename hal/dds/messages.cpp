@@ -46,8 +46,8 @@ void to_message(const StatusFrame& in, vigil_telemetry_PlannerStatus& out) {
   out.seq = in.seq;
   out.time_us = in.time_us;
   out.mode = mode_of(in.mode);
-  out.solve_status = in.solve_status;
-  out.solve_stop = in.solve_stop;
+  out.solve_status = std::uint8_t(in.solve_status);
+  out.solve_stop = std::uint8_t(in.solve_stop);
   out.solved = in.solved;
   out.plan_fresh = in.plan_fresh;
   out.solve_us = in.solve_us;

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dds_rig.hpp"
-#include "planner/core/status.hpp"
+#include "hal/solve_codes.hpp"
 
 namespace vigil::test {
 namespace {
@@ -17,7 +17,7 @@ hal::StatusFrame status(std::uint32_t seq) {
   f.time_us = 100000ull * seq;
   f.mode = hal::Mode::active;
   f.solve_us = 1000 + seq;
-  f.solve_stop = std::uint8_t(seq % planner::kStopReasons);
+  f.solve_stop = hal::StopCode(seq % hal::kStopCodes);
   f.solved = seq % 3 != 0;
   f.counters.cycles = seq + 1;
   return f;
@@ -48,7 +48,7 @@ TEST(DdsLink, EveryStatusAndEventArrivesInOrder) {
   for (std::uint32_t s = 0; s < kStatus; ++s) {
     EXPECT_EQ(got.status[s].seq, s);
     EXPECT_EQ(got.status[s].solve_us, 1000 + s);
-    EXPECT_EQ(got.status[s].solve_stop, s % planner::kStopReasons);
+    EXPECT_EQ(got.status[s].solve_stop, s % hal::kStopCodes);
     EXPECT_EQ(got.status[s].solved, s % 3 != 0);
     EXPECT_EQ(got.status[s].counters.cycles, s + 1);
     EXPECT_EQ(got.status[s].mode, vigil_telemetry_MODE_ACTIVE);

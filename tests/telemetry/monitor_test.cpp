@@ -168,6 +168,30 @@ TEST(MonitorRecord, AnInfiniteViolationIsRecordedAsNoPlanWithoutItsCosts) {
   EXPECT_EQ(ok.at("cost"), nlohmann::json({1.5, 2.5}));
 }
 
+// The outcome codes come off the wire: one the monitor does not know is
+// named "unknown", in the view, the record and the summary, and counted
+// nowhere it could overflow.
+TEST(MonitorView, AnOutcomeCodeItDoesNotKnowIsNamedUnknown) {
+  MonitorState m;
+  auto s = status(0, 1, 1000);
+  s.solve_status = 6;  // one past invalid_input
+  s.solve_stop = 200;
+  m.on_status(s, Clock::now());
+  const std::string v = m.snapshot(0, 1, Clock::now());
+  EXPECT_TRUE(has(v, "plan        unknown,")) << v;
+  const nlohmann::json j = nlohmann::json::parse(record_line(s, 0));
+  EXPECT_EQ(j.at("solve_status"), "unknown");
+  EXPECT_EQ(j.at("solve_stop"), "unknown");
+  EXPECT_TRUE(has(m.summary(), "solves by stop: ")) << m.summary();
+
+  auto known = status(1, 2, 1000);
+  known.solve_status = 1;
+  known.solve_stop = 4;
+  m.on_status(known, Clock::now());
+  EXPECT_TRUE(has(m.snapshot(0, 1, Clock::now()), "infeasible (stop: penalty_cap)"));
+  EXPECT_TRUE(has(m.summary(), "penalty_cap 1")) << m.summary();
+}
+
 // Counts in a sample are not trusted as array bounds.
 TEST(MonitorRecord, CountsBeyondTheArraysAreClipped) {
   auto s = status(0, 1, 1000);

@@ -4,8 +4,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "hal/solve_codes.hpp"
 #include "hal/telemetry.hpp"
-#include "planner/core/status.hpp"
 
 namespace vigil::monitor {
 namespace {
@@ -115,8 +115,8 @@ std::string MonitorState::snapshot(int domain, int publishers, Clock::time_point
   out += startup_solve_ms_ < 0 ? std::string("\n")
                                : format("  start-up %.2f ms (no deadline)\n", startup_solve_ms_);
   // What ended the solve, where the status alone does not say it.
-  const std::string status = planner::to_string(planner::SolveStatus(s.solve_status));
-  const std::string stop = planner::to_string(planner::StopReason(s.solve_stop));
+  const std::string status = hal::to_string(hal::SolveCode(s.solve_status));
+  const std::string stop = hal::to_string(hal::StopCode(s.solve_stop));
   const std::string outcome = stop == status ? status : status + " (stop: " + stop + ")";
   // The solver says +inf when its solve returned no plan (diverged,
   // invalid input): no number to show, and the costs are not a plan's.
@@ -153,8 +153,8 @@ std::string MonitorState::summary() const {
   std::string stops;
   for (std::size_t r = 0; r < stops_.size(); ++r)
     if (stops_[r] > 0)
-      stops += format("%s%s %llu", stops.empty() ? "" : ", ",
-                      planner::to_string(planner::StopReason(r)), (unsigned long long)stops_[r]);
+      stops += format("%s%s %llu", stops.empty() ? "" : ", ", hal::to_string(hal::StopCode(r)),
+                      (unsigned long long)stops_[r]);
   return format(
       "vigil-monitor: status %llu received (seq %u..%u), %llu lost in %llu gaps, %llu restarts; "
       "events %llu received, %llu lost; plans %llu; states %llu; solves by stop: %s",

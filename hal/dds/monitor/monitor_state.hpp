@@ -9,7 +9,7 @@
 
 #include "hal/dds/monitor/seq_tracker.hpp"
 #include "hal/dds/monitor/solve_histogram.hpp"
-#include "planner/core/status.hpp"
+#include "hal/solve_codes.hpp"
 #include "vigil_telemetry.h"
 
 namespace vigil::monitor {
@@ -58,8 +58,8 @@ class MonitorState {
   std::deque<std::pair<std::uint64_t, Clock::time_point>> recent_;
   std::deque<vigil_telemetry_Event> events_;                        // newest last
   std::string last_gap_;
-  // Statuses received by what ended their solve (planner::StopReason).
-  std::array<std::uint64_t, planner::kStopReasons> stops_{};
+  // Statuses received by what ended their solve (hal::StopCode).
+  std::array<std::uint64_t, hal::kStopCodes> stops_{};
 };
 
 const char* mode_name(int mode);

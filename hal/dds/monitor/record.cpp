@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hal/dds/monitor/monitor_state.hpp"
-#include "planner/core/status.hpp"
+#include "hal/solve_codes.hpp"
 
 namespace vigil::monitor {
 
@@ -38,8 +38,8 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
             {"seq", s.seq},
             {"time_us", s.time_us},
             {"mode", mode_name(s.mode)},
-            {"solve_status", planner::to_string(planner::SolveStatus(s.solve_status))},
-            {"solve_stop", planner::to_string(planner::StopReason(s.solve_stop))},
+            {"solve_status", hal::to_string(hal::SolveCode(s.solve_status))},
+            {"solve_stop", hal::to_string(hal::StopCode(s.solve_stop))},
             {"solved", s.solved},
             {"plan_fresh", s.plan_fresh},
             {"solve_us", s.solve_us},
