@@ -397,12 +397,19 @@ class PlannerLoop {
     const double wheelbase_m = double(std::get<0>(spec_.models).wheelbase_m);
     const double gap_s =
         commanded_ ? std::min(double(t - last_command_.stamp_us) * 1e-6, kMaxTickGap_s) : 0.0;
-    // READY before its first plan writes zeros (issue 3's notes: what the
-    // car should be told then is open); without a measurement the car is
-    // taken to hold its steering and acceleration, as zero rates ask.
+    // Without a plan (READY before its first) the loop holds what the car
+    // is doing: zero rates at the steering angle measured (or, without a
+    // measurement, dead-reckoned on) and at the acceleration last commanded,
+    // zero before any: a measured acceleration is a difference of speeds,
+    // too noisy to hold (holding it, 5 of the 6 seed-1 intersection SIL
+    // runs collided). A straight wheel would be a step for a car handed
+    // over mid-bend.
     hal::Command c;
-    if (!have_state && !plan_.valid && modes_.mode() != hal::Mode::safe_stop)
-      dead_reckon(last_ego_, last_ego_[4], last_ego_[5], gap_s, wheelbase_m);
+    if (!plan_.valid && modes_.mode() != hal::Mode::safe_stop) {
+      if (!have_state) dead_reckon(last_ego_, last_ego_[4], last_ego_[5], gap_s, wheelbase_m);
+      c.steer_rad = last_ego_[4];
+      c.accel_m_s2 = commanded_ ? last_command_.accel_m_s2 : 0.0;
+    }
     if (modes_.mode() != hal::Mode::safe_stop && plan_.valid) {
       typename P::State x_ref;
       if (reference_at(plan_, t, step_us_, x_ref)) {

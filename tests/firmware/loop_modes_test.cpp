@@ -133,6 +133,30 @@ TEST(PlannerLoop, ReadyWithoutAnyUsablePlanGoesToSafeStop) {
   EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
 }
 
+// Before its first plan the loop holds what the car is doing: its wheels'
+// angle, and the acceleration last commanded (none yet: zero, not the
+// measured one). Old code commanded a straight wheel: a step for a car
+// handed over with its wheels turned.
+TEST(PlannerLoop, ReadyBeforeAnyPlanHoldsTheSteeringAndAcceleration) {
+  Rig rig;
+  OncomingSpec spec = benign();
+  spec.x0(4) = 0.2;  // phi (rad)
+  spec.x0(5) = 0.5;  // a (m/s^2)
+  ASSERT_EQ(rig.start(spec), Rig::Loop::InitError::none);
+  rig.cycles(1);
+  ASSERT_EQ(rig.loop().mode(), Mode::ready);
+  rig.states.fault = Fault::stale;  // no plan can be made: ticks dead-reckon
+  rig.cycles(1);
+  ASSERT_EQ(rig.loop().mode(), Mode::ready);
+  ASSERT_FALSE(rig.loop().plan().valid);
+  ASSERT_GT(rig.actuator.count, 0u);
+  EXPECT_DOUBLE_EQ(rig.actuator.last.steer_rad, 0.2);
+  EXPECT_EQ(rig.actuator.last.accel_m_s2, 0.0);
+  EXPECT_EQ(rig.actuator.last.steer_rate_rad_s, 0.0);
+  EXPECT_EQ(rig.actuator.last.jerk_m_s3, 0.0);
+  EXPECT_FALSE(rig.actuator.last.safe_stop);
+}
+
 // An overloaded CPU: every clock read costs more than the solve budget, so
 // each solve meets its deadline before its first iteration. Nothing usable:
 // counted as overruns, and the previous plan keeps running. The slow clock
