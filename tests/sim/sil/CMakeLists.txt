@@ -58,8 +58,8 @@ no_collision_at_every_t_adv(cooperative-oncoming "--behavior cooperative")
 # model. What the ego must never do is drive into it: at the first contact,
 # if any, the ego stands or is ending its stop (ego_speed_at_collision_m_s,
 # the step before the contact, at most 0.3 m/s: the stop releases its last
-# 0.6 m/s at the jerk limit; the ego at T_adv 1 s is hit at 0.21 m/s,
-# 2026-12-23). At T_adv = 0 they never touch; from 1 s on the ego stops in
+# 0.6 m/s at the jerk limit; the ego at T_adv 1 s is hit at 0.07 m/s since
+# 354a526, at 0.21 m/s before). At T_adv = 0 they never touch; from 1 s on the ego stops in
 # lane and the car rams it standing. At 4 s the test is DISABLED: the
 # game has no plan that keeps 5 m, and whether the ego is still moving when
 # the car reaches it depends on the solver's rounding (2026-12-16, the
@@ -94,8 +94,9 @@ endif()
 # with seed 1: T_adv = 0 keeps >= 4.5 m (10 Hz replanning on measured states
 # and the proximity constraint suffice; no seed of 1-6 came within 1 m), and
 # at T_adv = 2.5 s the game is infeasible and what the loop does is a draw
-# of the solver's rounding (README, "SIL"): today it refuses every plan
-# and stops in lane at 0.5 s, untouched; with the coupled LQ step the same
+# of the solver's rounding (README, "SIL"): today (354a526) it executes
+# some plans, then stops in lane at 1.1 s, untouched (at 0.5 s before
+# READY held the measured steering angle); with the coupled LQ step the same
 # firmware drives on, passes at 5.32 m and leaves its lane once; before the
 # benign-clearance check it stopped in lane and the drifting car ran into
 # it standing (5.78 s). The test holds what all three did: the ego never
