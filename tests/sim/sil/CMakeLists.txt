@@ -94,9 +94,10 @@ endif()
 # with seed 1: T_adv = 0 keeps >= 4.5 m (10 Hz replanning on measured states
 # and the proximity constraint suffice; no seed of 1-6 came within 1 m), and
 # at T_adv = 2.5 s the game is infeasible and what the loop does is a draw
-# of the solver's rounding (README, "SIL"): today (354a526) it executes
-# some plans, then stops in lane at 1.1 s, untouched (at 0.5 s before
-# READY held the measured steering angle); with the coupled LQ step the same
+# of the solver's rounding (README, "SIL"): today (354a526) it refuses
+# the plans of its first 0.5 s, executes one, falls back and stops in lane
+# at 1.1 s, untouched (at 0.5 s before READY held the measured steering
+# angle); with the coupled LQ step the same
 # firmware drives on, passes at 5.32 m and leaves its lane once; before the
 # benign-clearance check it stopped in lane and the drifting car ran into
 # it standing (5.78 s). The test holds what all three did: the ego never
