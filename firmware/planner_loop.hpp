@@ -140,16 +140,29 @@ class PlannerLoop {
   // The solver polls expired() between iterations and calls service()
   // every few steps inside them, so command ticks due during a solve wait
   // for at most a few steps of it (not a whole iteration, ~10 ms on the M7).
-  // Ticks at or after the release time wait for the plan being staged.
+  // Ticks at or after the release time wait for the plan being staged, so
+  // the solve must be done by then: expired() says so once the next stretch
+  // of work, taken as long as the longest between two polls of this solve
+  // (the first counted from the solve's start), would run past the release.
+  // Polled against the release itself, a solve overran it by up to one
+  // iteration and its closing passes (0.1-0.6 ms on the host, an
+  // iteration is ~13 ms on the M7), and the ticks after it waited.
   struct Deadline {
     PlannerLoop* loop;
+    mutable hal::Micros last_poll_us;
+    mutable hal::Micros longest_gap_us = 0;
+
+    Deadline(PlannerLoop* l, hal::Micros start_us) : loop(l), last_poll_us(start_us) {}
     void service() const {
       const hal::Micros now = loop->hal_->clock.now_us();
       loop->serve_ticks(now < loop->release_us_ ? now : loop->release_us_ - 1, false);
     }
     bool expired() const {
       service();
-      return loop->hal_->clock.now_us() >= loop->release_us_;
+      const hal::Micros now = loop->hal_->clock.now_us();
+      longest_gap_us = std::max(longest_gap_us, now - last_poll_us);
+      last_poll_us = now;
+      return now + longest_gap_us >= loop->release_us_;
     }
   };
 
@@ -157,7 +170,11 @@ class PlannerLoop {
   // fallback's, the clearance check's) are served from them as from a
   // solve's: on the M7 a 150-step rollout is about 1 ms.
   planner::ServiceHook tick_service() {
-    return {[](void* self) { Deadline{static_cast<PlannerLoop*>(self)}.service(); }, this};
+    return {[](void* self) {
+              auto* loop = static_cast<PlannerLoop*>(self);
+              Deadline{loop, 0}.service();
+            },
+            this};
   }
 
   // Everything a previous run left behind; the workspace is refilled by
@@ -233,7 +250,7 @@ class PlannerLoop {
       ++counters_.cold_restarts;
     }
     const hal::Micros t0 = stopwatch().now_us();
-    Deadline deadline{this};
+    Deadline deadline{this, hal_->clock.now_us()};
     const auto& st = warm ? Solver::resolve(spec_, ws_, opt_, deadline)
                           : Solver::solve(spec_, ws_, opt_, deadline);
     const hal::Micros solve_us = stopwatch().now_us() - t0;

@@ -3,6 +3,8 @@
 // plant. Each transition of INIT -> READY -> ACTIVE <-> DEGRADED -> SAFE_STOP.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "loop_rig.hpp"
 
 namespace vigil::test {
@@ -182,6 +184,29 @@ TEST(PlannerLoop, DeadlineWithoutAnIterateFallsBack) {
   rig.clock.set_cost_per_read_us(0);
   rig.cycles(2);
   EXPECT_EQ(rig.loop().mode(), Mode::active);
+}
+
+// A solve its budget binds must be done by the plan's release, not one
+// iteration after it: the ticks from the release on wait for it. The fake
+// clock makes the solve's time its count of clock reads (40 us each), so
+// the test is exact. Oncoming at T_adv 2.5 s has no feasible plan and runs
+// every solve to its budget. Old code polled against the release itself:
+// solve max 61.32 ms against the 60 ms budget.
+TEST(PlannerLoop, ABudgetBoundSolveEndsBeforeItsRelease) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  cfg.max_state_age_us = 10000000;  // the costly clock must not make inputs stale
+  ASSERT_EQ(rig.start(planner::scenario::oncoming<double, 150>(25), cfg),
+            Rig::Loop::InitError::none);
+  rig.cycles(1);  // INIT's solve is not deadline-bound
+  rig.clock.set_cost_per_read_us(40);
+  rig.cycles(4);
+  const hal::LoopCounters& k = rig.loop().counters();
+  std::printf("budget-bound solves: %u overruns, solve max %u us of %u\n", unsigned(k.overruns),
+              unsigned(k.solve_us_max), unsigned(cfg.solve_budget_us));
+  ASSERT_GE(k.overruns, 3u) << "the budget never bound: the test lost its point";
+  EXPECT_LE(k.solve_us_max, cfg.solve_budget_us);
+  EXPECT_EQ(k.slips, 0u);
 }
 
 TEST(PlannerLoop, InfeasiblePlanIsExecutedAndFlagged) {
