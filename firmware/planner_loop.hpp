@@ -190,8 +190,8 @@ class PlannerLoop {
     last_separation_m_ = Scalar(0);
     min_separation_m_ = Scalar(1e30);
     for (double& v : last_ego_) v = 0;
-    stopping_ = stop_side_chosen_ = commanded_ = false;
-    stop_lateral_m_ = 0.0;
+    stopping_ = stop_side_chosen_ = commanded_ = stop_v_known_ = false;
+    stop_lateral_m_ = stop_offset_m_s2_ = stop_v_before_m_s_ = 0.0;
   }
 
   // The actuators' limits: a plan asking for more is clipped and counted.
@@ -464,13 +464,20 @@ class PlannerLoop {
                         wheelbase_m);
         }
       }
+      // Only a measured speed tells an offset; dead reckoning assumes none.
+      if (stopping_ && have_ego && stop_v_known_)
+        stop_offset_m_s2_ = estimate_accel_offset(
+            stop_offset_m_s2_, last_ego_[3], stop_v_before_m_s_,
+            last_command_.accel_m_s2 + 0.5 * last_command_.jerk_m_s3 * gap_s, gap_s);
+      stop_v_known_ = have_ego;
+      stop_v_before_m_s_ = last_ego_[3];
       stopping_ = true;
       if (!stop_side_chosen_ && have_state) {
         stop_lateral_m_ = stop_side(z);
         stop_side_chosen_ = true;
       }
       c = safe_stop_command(spec_.lanes[0], last_ego_, steer_rad, accel_m_s2, stop_lateral_m_,
-                            cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3);
+                            cfg_.safe_stop_decel_m_s2, cfg_.safe_stop_jerk_m_s3, stop_offset_m_s2_);
     }
     c.stamp_us = t;
     hal_->actuator.write(c);
@@ -614,6 +621,9 @@ class PlannerLoop {
   bool stopping_ = false;  // SAFE_STOP's commands have begun
   bool stop_side_chosen_ = false;
   double stop_lateral_m_ = 0.0;  // where across its lane SAFE_STOP stops (left +)
+  double stop_offset_m_s2_ = 0.0;   // estimate_accel_offset's, this stop
+  double stop_v_before_m_s_ = 0.0;  // the speed at the stop's last tick
+  bool stop_v_known_ = false;       // ... and whether it was measured
   Scalar last_separation_m_ = Scalar(0), min_separation_m_ = Scalar(1e30);
 };
 

@@ -20,10 +20,13 @@ namespace vigil::firmware {
 // braking it aims for: a low-level controller that tracks the command's
 // acceleration then brakes at the jerk limit, not in one step. x is the
 // ego's state as last measured, or as dead_reckon() carries it on.
+//
+// accel_offset_m_s2 is what the car adds, unseen, to every commanded
+// acceleration (estimate_accel_offset); the braking aims that much lower.
 template <typename Lane>
 hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], double steer_rad,
                                double accel_m_s2, double lateral_target_m, double decel_max_m_s2,
-                               double jerk_max_m_s3) {
+                               double jerk_max_m_s3, double accel_offset_m_s2 = 0.0) {
   // x = (p_x, p_y, theta, v, phi, a)
   planner::control::LaneKeepingGains g;
   g.max_jerk_m_s3 = jerk_max_m_s3;
@@ -48,7 +51,8 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   const double v = x[3], a = accel_m_s2;
   const planner::control::CarCommand steer =
       planner::control::keep_lane_car(e, v, steer_rad, a, v, g);
-  const double a_target = planner::control::clampd(-v / kStopTimeConstant_s, decel_max_m_s2);
+  const double a_target =
+      planner::control::clampd(-v / kStopTimeConstant_s - accel_offset_m_s2, decel_max_m_s2);
   const double jerk = planner::control::clampd(g.accel * (a_target - a), jerk_max_m_s3);
   hal::Command c;
   c.steer_rate_rad_s = steer.steer_rate_rad_s;
@@ -57,6 +61,25 @@ hal::Command safe_stop_command(const Lane& ego_lane, const double (&x)[6], doubl
   c.accel_m_s2 = accel_m_s2;
   c.safe_stop = true;
   return c;
+}
+
+// Near rest, what the car adds unseen to the commanded acceleration (a
+// slope, a brake that bites late, or the kinematic plant integrating jerk
+// from a different acceleration than the one the loop last commanded).
+// Against such an offset delta the braking law on the speed alone settles
+// at v = delta * 0.25 s: vigil-firmware-host's stop rolled back at
+// -0.09 m/s for good. The estimate moves at kOffsetRate_per_s toward the
+// speed's measured change less the commanded one, so the speed's noise
+// enters times the rate, not divided by the tick. Above kObserveBelow_m_s
+// it is held: braking from speed is the law's own, and a lagging servo
+// must not read as an offset there.
+inline double estimate_accel_offset(double offset_m_s2, double v_m_s, double v_before_m_s,
+                                    double commanded_accel_m_s2, double dt_s) {
+  constexpr double kOffsetRate_per_s = 1.0, kObserveBelow_m_s = 0.3, kMaxOffset_m_s2 = 1.0;
+  if (!(dt_s > 0.0) || std::fabs(v_m_s) > kObserveBelow_m_s) return offset_m_s2;
+  const double seen = (v_m_s - v_before_m_s) - commanded_accel_m_s2 * dt_s;  // m/s over dt
+  offset_m_s2 += kOffsetRate_per_s * (seen - offset_m_s2 * dt_s);
+  return planner::control::clampd(offset_m_s2, kMaxOffset_m_s2);
 }
 
 // The ego's state dt_s on (the time since the last command), under the

@@ -65,9 +65,11 @@ TEST(SafeStop, FromReadyWithoutATrustedStateSinceInit) {
 
 // An actuator that, unseen by the loop, takes 0.3 m/s^2 off every command
 // from the stop's start on (3 m/s^3 for 0.1 s into a plant that integrates
-// jerk): the stop, closed on the measured speed, holds the car within a few
-// cm/s of rest (before: the car rolled back to -2.7 m/s in 10 s and sped
-// up, every command saying a = 0).
+// jerk): the stop, closed on the measured speed and estimating the offset
+// near rest, brings the car to rest. Before the estimate it settled at
+// v = 0.3 m/s^2 x 0.25 s, rolling back at 7.5 cm/s for good; before the
+// law was closed on the speed, it rolled back to -2.7 m/s in 10 s and sped
+// up, every command saying a = 0.
 TEST(SafeStop, HoldsTheCarAgainstAnUnseenAccelerationOffset) {
   Rig rig;
   firmware::LoopConfig cfg;
@@ -80,7 +82,7 @@ TEST(SafeStop, HoldsTheCarAgainstAnUnseenAccelerationOffset) {
   rig.cycles(50);
   const double v_15s = rig.plant.state()(3);
   EXPECT_GT(v_10s, -0.1) << "rolling back";
-  EXPECT_LT(std::fabs(v_15s), 0.1);
+  EXPECT_LT(std::fabs(v_15s), 0.005) << "creeping at a steady speed";
   EXPECT_LE(std::fabs(v_15s), std::fabs(v_10s) + 1e-3) << "speeding up";
 }
 
