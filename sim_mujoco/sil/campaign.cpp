@@ -64,7 +64,7 @@ pid_t spawn(const std::string& exe, const SilOptions& o, const Job& j) {
                                    "--no-plots",
                                    "--quiet"};
   if (!o.models_dir.empty()) args.insert(args.end(), {"--models", o.models_dir});
-  if (!o.replay_file.empty()) args.insert(args.end(), {"--replay", o.replay_file});
+  if (j.behaviour == Behaviour::replay) args.insert(args.end(), {"--replay", o.replay_file});
   if (o.compute_scale > 0) args.insert(args.end(), {"--compute-scale", exact(o.compute_scale)});
   // The sensor faults as given (each run seeds them with its own --seed).
   const SensorModel clean;

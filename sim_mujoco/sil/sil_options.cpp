@@ -46,22 +46,24 @@ const char* sil_usage() {
          "[--replay FILE.csv]\n"
          "                [--noise-m M] [--latency-s S] [--dropout-rate P] [--nan-window A,B] "
          "[--no-plots] [--quiet]\n"
-         "                [--compute-scale F]\n"
+         "                [--compute-scale F] [--models DIR]\n"
          "       vigil-sil --campaign [--scenario NAME | --scenario-file FILE.json] [--t-adv-list "
          "0,1,2.5,4]\n"
          "                [--behaviors distracted,aggressive]\n"
          "                [--seeds 20] [--duration S] [--jobs N] [--replay FILE.csv] [--noise-m "
          "M]\n"
          "                [--latency-s S] [--dropout-rate P] [--nan-window A,B] [--compute-scale "
-         "F] "
-         "--out DIR\n"
+         "F]\n"
+         "                [--models DIR] [--no-plots] --out DIR\n"
          "Runs the unchanged firmware loop against a MuJoCo world in lockstep (faster than real\n"
-         "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR.\n";
+         "time, repeatable) and writes log.jsonl, summary.json and PNG plots into DIR (one run:\n"
+         "build/sil by default, relative to the current folder). --models DIR reads the MJCF\n"
+         "models from DIR instead of the source tree's sim_mujoco/models.\n";
 }
 
 bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error, bool& help) {
   help = false;
-  bool scenario_given = false;
+  bool scenario_given = false, out_given = false;
   // A campaign crosses its lists; one run takes one of each. A flag of the
   // other kind would be ignored, so it is an error instead.
   std::string one_run_flag, campaign_flag;
@@ -132,6 +134,7 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
       o.domain = long(v);
     } else if (flag == "--out") {
       o.out_dir = value;
+      out_given = true;
     } else if (flag == "--replay") {
       o.replay_file = value;
     } else if (flag == "--models") {
@@ -201,6 +204,24 @@ bool parse_sil_options(int argc, char** argv, SilOptions& o, std::string& error,
   if (o.campaign && (o.telemetry || o.domain >= 0)) {
     // Its runs are children running at once; one link each would interleave.
     error = "--telemetry and --domain are for one run, not --campaign";
+    return false;
+  }
+  // Each of these would otherwise be ignored without a word.
+  if (o.campaign && !out_given) {
+    error = "--campaign needs --out DIR (one run's default, build/sil, is the main job's folder)";
+    return false;
+  }
+  if (o.domain >= 0 && !o.telemetry && !o.campaign) {
+    error = "--domain is for --telemetry";
+    return false;
+  }
+  const bool replays = o.campaign
+                           ? std::find(o.campaign_behaviours.begin(), o.campaign_behaviours.end(),
+                                       Behaviour::replay) != o.campaign_behaviours.end()
+                           : o.behaviour == Behaviour::replay;
+  if (!o.replay_file.empty() && !replays) {
+    error = o.campaign ? "--replay is for a campaign whose --behaviors include replay"
+                       : "--replay is for --behavior replay";
     return false;
   }
   if (o.behaviour == Behaviour::replay && o.replay_file.empty() && !o.campaign) {

@@ -232,7 +232,10 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected 
              "--seeds 3|--seeds is for --campaign"
              "--jobs 2|--jobs is for --campaign"
              "--models /nonexistent|cannot build the MuJoCo world"
-             "--replay /nonexistent.csv --behavior replay|cannot open replay file")
+             "--replay /nonexistent.csv --behavior replay|cannot open replay file"
+             "--domain 3|--domain is for --telemetry"
+             "--replay /nonexistent.csv|--replay is for --behavior replay"
+             "--campaign --seeds 1 --duration 0.1 --t-adv-list 0 --behaviors cooperative --replay /nonexistent.csv|--replay is for a campaign whose --behaviors include replay")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 args)
   list(GET parts 1 message)
@@ -243,6 +246,13 @@ foreach(case "--behavior reckless|bad value 'reckless' for --behavior: expected 
             --out ${runs}/bad)
   set_tests_properties(sil-rejects${id} PROPERTIES LABELS sim)
 endforeach()
+# A campaign without --out would put its runs where one run's default,
+# build/sil (the main job's folder), is: refused before any run starts.
+add_test(NAME sil-rejects-a-campaign-without-out
+  COMMAND ${expect_failure} --status 2 "--campaign needs --out DIR" ${sil} --campaign --seeds 1
+          --duration 0.1 --t-adv-list 0 --behaviors cooperative --no-plots
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(sil-rejects-a-campaign-without-out PROPERTIES LABELS sim)
 
 # A bad replay file: exit code 2, the file, line and field on stderr, and
 # nothing run. replay_rejects(NAME REGEX LINES): the CSV is LINES (printf's
