@@ -77,10 +77,11 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[a], "--domain") == 0 && a + 1 < argc) {
       domain = std::atol(argv[++a]);
     } else {
-      std::fprintf(stderr,
+      const bool help = std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0;
+      std::fprintf(help ? stdout : stderr,
                    "usage: vigil-telemetry-bench [--seconds S] [--rt PRIORITY] [--encounter] "
                    "[--telemetry [--domain N]]\n");
-      return 2;
+      return help ? 0 : 2;
     }
   }
   Spec spec = vigil::planner::scenario::oncoming<double, 150>(0);

@@ -17,6 +17,15 @@ inline bool known_game(const char* name) {
   return std::strcmp(name, "oncoming") == 0 || std::strcmp(name, "intersection") == 0;
 }
 
+// --help or -h anywhere: the tool prints its usage on stdout and exits 0,
+// as the project's other tools do; a bad command line prints it on stderr
+// and exits 2.
+inline bool asks_for_help(int argc, char** argv) {
+  for (int a = 1; a < argc; ++a)
+    if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) return true;
+  return false;
+}
+
 constexpr double kHorizonS = 15.0;  // K = 150 steps of 0.1 s: no window reaches past it
 
 enum class Option { other, taken, bad };

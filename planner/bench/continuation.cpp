@@ -133,13 +133,16 @@ bool parse(int argc, char** argv, Settings& s) {
 
 int main(int argc, char** argv) {
   Settings s;
-  if (!parse(argc, argv, s)) {
-    std::fprintf(stderr,
-                 "usage: vigil-continuation [--scenario oncoming|intersection] [--walk t-adv|adversarial-weight]\n"
-                 "                          [--t-adv S] [--from X] [--to X] [--step X] [--restart]\n"
-                 "  T_adv walk (default): 0 <= from <= to <= 15 s, step >= 0.1 s\n"
-                 "  weight walk: T_adv held at --t-adv (2.5 s), 0 <= from <= to (100), step > 0 (2.5)\n");
-    return 2;
+  const bool help = asks_for_help(argc, argv);
+  if (help || !parse(argc, argv, s)) {
+    std::fprintf(
+        help ? stdout : stderr,
+        "usage: vigil-continuation [--scenario oncoming|intersection] [--walk "
+        "t-adv|adversarial-weight]\n"
+        "                          [--t-adv S] [--from X] [--to X] [--step X] [--restart]\n"
+        "  T_adv walk (default): 0 <= from <= to <= 15 s, step >= 0.1 s\n"
+        "  weight walk: T_adv held at --t-adv (2.5 s), 0 <= from <= to (100), step > 0 (2.5)\n");
+    return help ? 0 : 2;
   }
   if (s.weight_walk)
     std::printf("vigil-continuation: %s, T_adv %.1f s, adversarial weight %.1f to %.1f in steps of "

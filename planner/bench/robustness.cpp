@@ -9,6 +9,7 @@
 #include <cstring>
 #include <random>
 
+#include "bench_args.hpp"
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
@@ -98,8 +99,10 @@ bool parse(int argc, char** argv, Settings& s) {
       s.cycles = int(std::strtol(argv[++a], &end, 10));
       if (*end != '\0' || s.cycles < 0) return false;
     } else if (std::strcmp(argv[a], "--seed") == 0 && has_value) {
-      s.seed = unsigned(std::strtoul(argv[++a], &end, 10));
-      if (*end != '\0') return false;
+      const char* text = argv[++a];
+      s.seed = unsigned(std::strtoul(text, &end, 10));
+      // strtoul takes "-1" as 4294967295: a seed is a count, written unsigned.
+      if (*end != '\0' || end == text || *text == '-' || *text == '+') return false;
     } else {
       return false;
     }
@@ -111,11 +114,14 @@ bool parse(int argc, char** argv, Settings& s) {
 
 int main(int argc, char** argv) {
   Settings s;
-  if (!parse(argc, argv, s)) {
-    std::fprintf(stderr,
-                 "usage: vigil-robustness [--noise-m SIGMA] [--cold N] [--cycles N] [--seed S]\n"
-                 "  SIGMA >= 0 (m, m/s; 2 SIGMA m/s^2 on the acceleration), N >= 0\n");
-    return 2;
+  const bool help = asks_for_help(argc, argv);
+  if (help || !parse(argc, argv, s)) {
+    std::fprintf(
+        help ? stdout : stderr,
+        "usage: vigil-robustness [--noise-m SIGMA] [--cold N] [--cycles N] [--seed S]\n"
+        "  SIGMA >= 0 (m, m/s; 2 SIGMA m/s^2 on the acceleration), N >= 0, S a whole number\n"
+        "  >= 0 (default 11): the same arguments print the same table\n");
+    return help ? 0 : 2;
   }
   std::printf(
       "vigil-robustness: noise %.3f m, %d cold solves and %d cycles per point, seed %u, "

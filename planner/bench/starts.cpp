@@ -110,11 +110,12 @@ bool parse(int argc, char** argv, Settings& s) {
 
 int main(int argc, char** argv) {
   Settings s;
-  if (!parse(argc, argv, s)) {
-    std::fprintf(stderr,
+  const bool help = asks_for_help(argc, argv);
+  if (help || !parse(argc, argv, s)) {
+    std::fprintf(help ? stdout : stderr,
                  "usage: vigil-starts [--scenario oncoming|intersection] [--t-adv S]\n"
                  "  0 <= S <= 15 s\n");
-    return 2;
+    return help ? 0 : 2;
   }
   std::printf("vigil-starts: %s, T_adv %.1f s, K = 150\n\n", s.game, s.t_adv_s);
   std::printf(

@@ -114,3 +114,14 @@ bench_tool_rejects(vigil-anytime unknown-scenario --scenario merge)
 bench_tool_rejects(vigil-anytime zero-budget --budgets 5,0)
 bench_tool_rejects(vigil-anytime budget-not-a-number --budgets 5,x)
 bench_tool_rejects(vigil-anytime t-adv-beyond-horizon --t-adv 16)
+bench_tool_rejects(vigil-robustness negative-seed --seed -1)
+bench_tool_rejects(vigil-robustness seed-without-digits --seed x)
+
+# --help is the usage on stdout and exit code 0, as for the other tools.
+foreach(tool vigil-continuation vigil-starts vigil-robustness vigil-anytime)
+  if(TARGET ${tool})
+    add_test(NAME ${tool}.help
+      COMMAND sh -c "out=$('$<TARGET_FILE:${tool}>' --help 2>/dev/null) && printf '%s\\n' \"$out\" | grep -q '^usage: ${tool}'")
+    set_tests_properties(${tool}.help PROPERTIES LABELS unit)
+  endif()
+endforeach()
