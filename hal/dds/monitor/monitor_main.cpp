@@ -31,6 +31,10 @@ const char* kUsage =
     "  --record F    write every sample as a JSON line (topic status|event|plan|states|gap)\n"
     "  --until-done  exit when the publisher that was seen leaves (1: none in --wait s)\n"
     "  --domain N    DDS domain, 0..232 (default: $VIGIL_DDS_DOMAIN, else CYCLONEDDS_URI's)\n"
+    "  --duration S  stop after S seconds (default: until interrupted)\n"
+    "  --wait S      how long --once and --until-done wait for a first status (default 10)\n"
+    "  --no-view     no live view (the default when stdout is not a terminal)\n"
+    "  --refresh-ms MS  the live view's period, 10..60000 (default 500)\n"
     "  exit: 0 done, 1 no data, DDS failed or the record could not be written, 2 bad "
     "arguments\n";
 
