@@ -141,12 +141,16 @@ class PlannerLoop {
   // every few steps inside them, so command ticks due during a solve wait
   // for at most a few steps of it (not a whole iteration, ~10 ms on the M7).
   // Ticks at or after the release time wait for the plan being staged, so
-  // the solve must be done by then: expired() says so once the next stretch
-  // of work, taken as long as the longest between two polls of this solve
-  // (the first counted from the solve's start), would run past the release.
-  // Polled against the release itself, a solve overran it by up to one
-  // iteration and its closing passes (0.1-0.6 ms on the host, an
-  // iteration is ~13 ms on the M7), and the ticks after it waited.
+  // the solve must be done by then: expired() says so once two stretches of
+  // work, each as long as the longest between two polls of this solve (the
+  // first counted from the solve's start), would run past the release: the
+  // next one, and the solve's closing passes with the loop's checks of its
+  // plan. One stretch was not enough: a later one can be longer than any
+  // before it (a damping increase sweeps again), and under qemu-aarch64 the
+  // fake-clock test's solve then ended 40 us past its budget. Polled against
+  // the release itself, a solve overran it by up to one iteration and its
+  // closing passes (0.1-0.6 ms on the host, an iteration is ~13 ms on the
+  // M7), and the ticks after it waited.
   struct Deadline {
     PlannerLoop* loop;
     mutable hal::Micros last_poll_us;
@@ -162,7 +166,7 @@ class PlannerLoop {
       const hal::Micros now = loop->hal_->clock.now_us();
       longest_gap_us = std::max(longest_gap_us, now - last_poll_us);
       last_poll_us = now;
-      return now + longest_gap_us >= loop->release_us_;
+      return now + 2 * longest_gap_us >= loop->release_us_;
     }
   };
 
