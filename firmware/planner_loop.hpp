@@ -157,10 +157,7 @@ class PlannerLoop {
     mutable hal::Micros longest_gap_us = 0;
 
     Deadline(PlannerLoop* l, hal::Micros start_us) : loop(l), last_poll_us(start_us) {}
-    void service() const {
-      const hal::Micros now = loop->hal_->clock.now_us();
-      loop->serve_ticks(now < loop->release_us_ ? now : loop->release_us_ - 1, false);
-    }
+    void service() const { loop->serve_ticks_due(); }
     bool expired() const {
       service();
       const hal::Micros now = loop->hal_->clock.now_us();
@@ -174,11 +171,14 @@ class PlannerLoop {
   // fallback's, the clearance check's) are served from them as from a
   // solve's: on the M7 a 150-step rollout is about 1 ms.
   planner::ServiceHook tick_service() {
-    return {[](void* self) {
-              auto* loop = static_cast<PlannerLoop*>(self);
-              Deadline{loop, 0}.service();
-            },
-            this};
+    return {[](void* self) { static_cast<PlannerLoop*>(self)->serve_ticks_due(); }, this};
+  }
+
+  // From inside a solve or a rollout: the ticks due by now, but none at or
+  // after the release, which wait for the plan being staged.
+  void serve_ticks_due() {
+    const hal::Micros now = hal_->clock.now_us();
+    serve_ticks(now < release_us_ ? now : release_us_ - 1, false);
   }
 
   // Everything a previous run left behind; the workspace is refilled by

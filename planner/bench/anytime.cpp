@@ -141,15 +141,14 @@ bool parse(int argc, char** argv, Settings& s) {
 
 int main(int argc, char** argv) {
   Settings s;
-  const bool help = asks_for_help(argc, argv);
-  if (help || !parse(argc, argv, s)) {
-    std::fprintf(help ? stdout : stderr,
-                 "usage: vigil-anytime [--scenario oncoming|intersection] [--t-adv S] "
-                 "[--budgets N,N,...]\n"
-                 "  0 <= S <= 15 s; each N >= 1 iterations, at most %d of them\n",
-                 kMaxBudgets);
-    return help ? 0 : 2;
-  }
+  char usage[256];
+  std::snprintf(usage, sizeof usage,
+                "usage: vigil-anytime [--scenario oncoming|intersection] [--t-adv S] "
+                "[--budgets N,N,...]\n"
+                "  0 <= S <= 15 s; each N >= 1 iterations, at most %d of them\n",
+                kMaxBudgets);
+  const bool parsed = parse(argc, argv, s);
+  if (const int rc = usage_exit(argc, argv, parsed, usage); rc >= 0) return rc;
   std::printf(
       "vigil-anytime: %s, T_adv %.1f s, K = 150; differences to the re-solve run to its end, "
       "the ego over its first %d steps\n",

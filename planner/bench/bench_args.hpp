@@ -1,5 +1,6 @@
 #pragma once
 // Command-line pieces shared by the host bench tools.
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -17,13 +18,16 @@ inline bool known_game(const char* name) {
   return std::strcmp(name, "oncoming") == 0 || std::strcmp(name, "intersection") == 0;
 }
 
-// --help or -h anywhere: the tool prints its usage on stdout and exits 0,
-// as the project's other tools do; a bad command line prints it on stderr
-// and exits 2.
-inline bool asks_for_help(int argc, char** argv) {
+// --help or -h anywhere: the usage on stdout and exit code 0, as the
+// project's other tools; a command line that did not parse: the usage on
+// stderr and exit code 2. Returns that exit code, or -1 to go on.
+inline int usage_exit(int argc, char** argv, bool parsed, const char* usage) {
+  bool help = false;
   for (int a = 1; a < argc; ++a)
-    if (std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0) return true;
-  return false;
+    help = help || std::strcmp(argv[a], "--help") == 0 || std::strcmp(argv[a], "-h") == 0;
+  if (parsed && !help) return -1;
+  std::fputs(usage, help ? stdout : stderr);
+  return help ? 0 : 2;
 }
 
 constexpr double kHorizonS = 15.0;  // K = 150 steps of 0.1 s: no window reaches past it

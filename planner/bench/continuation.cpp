@@ -129,21 +129,19 @@ bool parse(int argc, char** argv, Settings& s) {
   return s.step >= 0.1 && s.from <= s.to && s.to <= kHorizonS;
 }
 
+constexpr const char* kUsage =
+    "usage: vigil-continuation [--scenario oncoming|intersection] [--walk "
+    "t-adv|adversarial-weight]\n"
+    "                          [--t-adv S] [--from X] [--to X] [--step X] [--restart]\n"
+    "  T_adv walk (default): 0 <= from <= to <= 15 s, step >= 0.1 s\n"
+    "  weight walk: T_adv held at --t-adv (2.5 s), 0 <= from <= to (100), step > 0 (2.5)\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Settings s;
-  const bool help = asks_for_help(argc, argv);
-  if (help || !parse(argc, argv, s)) {
-    std::fprintf(
-        help ? stdout : stderr,
-        "usage: vigil-continuation [--scenario oncoming|intersection] [--walk "
-        "t-adv|adversarial-weight]\n"
-        "                          [--t-adv S] [--from X] [--to X] [--step X] [--restart]\n"
-        "  T_adv walk (default): 0 <= from <= to <= 15 s, step >= 0.1 s\n"
-        "  weight walk: T_adv held at --t-adv (2.5 s), 0 <= from <= to (100), step > 0 (2.5)\n");
-    return help ? 0 : 2;
-  }
+  const bool parsed = parse(argc, argv, s);
+  if (const int rc = usage_exit(argc, argv, parsed, kUsage); rc >= 0) return rc;
   if (s.weight_walk)
     std::printf("vigil-continuation: %s, T_adv %.1f s, adversarial weight %.1f to %.1f in steps of "
                 "%.1f, K = 150%s\n\n",

@@ -110,19 +110,17 @@ bool parse(int argc, char** argv, Settings& s) {
   return true;
 }
 
+constexpr const char* kUsage =
+    "usage: vigil-robustness [--noise-m SIGMA] [--cold N] [--cycles N] [--seed S]\n"
+    "  SIGMA >= 0 (m, m/s; 2 SIGMA m/s^2 on the acceleration), N >= 0, S a whole number\n"
+    "  >= 0 (default 11): the same arguments print the same table\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Settings s;
-  const bool help = asks_for_help(argc, argv);
-  if (help || !parse(argc, argv, s)) {
-    std::fprintf(
-        help ? stdout : stderr,
-        "usage: vigil-robustness [--noise-m SIGMA] [--cold N] [--cycles N] [--seed S]\n"
-        "  SIGMA >= 0 (m, m/s; 2 SIGMA m/s^2 on the acceleration), N >= 0, S a whole number\n"
-        "  >= 0 (default 11): the same arguments print the same table\n");
-    return help ? 0 : 2;
-  }
+  const bool parsed = parse(argc, argv, s);
+  if (const int rc = usage_exit(argc, argv, parsed, kUsage); rc >= 0) return rc;
   std::printf(
       "vigil-robustness: noise %.3f m, %d cold solves and %d cycles per point, seed %u, "
       "K = 150\n\n",

@@ -106,17 +106,16 @@ bool parse(int argc, char** argv, Settings& s) {
   return true;
 }
 
+constexpr const char* kUsage =
+    "usage: vigil-starts [--scenario oncoming|intersection] [--t-adv S]\n"
+    "  0 <= S <= 15 s\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Settings s;
-  const bool help = asks_for_help(argc, argv);
-  if (help || !parse(argc, argv, s)) {
-    std::fprintf(help ? stdout : stderr,
-                 "usage: vigil-starts [--scenario oncoming|intersection] [--t-adv S]\n"
-                 "  0 <= S <= 15 s\n");
-    return help ? 0 : 2;
-  }
+  const bool parsed = parse(argc, argv, s);
+  if (const int rc = usage_exit(argc, argv, parsed, kUsage); rc >= 0) return rc;
   std::printf("vigil-starts: %s, T_adv %.1f s, K = 150\n\n", s.game, s.t_adv_s);
   std::printf(
       "| ego brakes at (m/s^2) | to a line right of its lane by (m) | status | iterations | max "
