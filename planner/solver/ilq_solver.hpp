@@ -120,11 +120,13 @@ class IlqSolver {
 
   // One backward sweep over ws.solution: linearise and quadraticise every
   // step, solve the LQ feedback Nash step into (ws.gain, ws.alpha), and
-  // measure the merit (math.md §6.5) under the new gains.
-  static Sweep sweep_solution(const Spec& spec, WS& ws, const ServiceHook& service) {
+  // measure the merit (math.md §6.5) under the new gains. `regularise`
+  // false leaves the spec's numerical regularisation out (predicts()).
+  static Sweep sweep_solution(const Spec& spec, WS& ws, const ServiceHook& service,
+                              bool regularise = true) {
     const Trajectory<P>& traj = ws.solution;
     quadraticise(spec, K, traj.x[K], static_cast<const typename P::Control*>(nullptr),
-                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff);
+                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff, regularise);
     for (int i = 0; i < N; ++i) {
       ws.value.Z[i] = ws.quad.Q[i];
       ws.value.zeta[i] = ws.quad.l[i];
@@ -141,7 +143,7 @@ class IlqSolver {
       else
         joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
       quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad,
-                   ws.backoff);
+                   ws.backoff, regularise);
       ws.quad.R.array() += ws.damping;
       const auto lq =
           lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k], joint);
@@ -200,6 +202,46 @@ class IlqSolver {
   static Scalar violation_ceiling(const Options& opt, Scalar violation) {
     if (!(opt.step_violation_slack > Scalar(0))) return std::numeric_limits<Scalar>::infinity();
     return std::max(violation + opt.step_violation_slack, opt.step_violation_factor * violation);
+  }
+
+  // A warm re-solve whose relative window is not empty is a new game: the
+  // window now covers one more step of the shifted plan, which was the
+  // equilibrium of the old one. The regularisation is a proximal term
+  // (scenarios.md: 5 against the intersection's R = 0.1), so a regularised
+  // step moves a control whose curvature is R only 0.1 / 5.1 of the way to
+  // where the new game wants it: the intersection's re-solves at
+  // T_adv 0.5 s took 106 iterations, the left turner's first jerk
+  // shrinking by 0.97 each. The first step is therefore taken without the
+  // regularisation, a continuation predictor from an equilibrium nearby;
+  // the trust region and the violation ceiling still judge it, a step they
+  // refuse is damped and re-swept with the regularisation, and every later
+  // step has it. Every input weight must be positive for the unregularised
+  // S to be invertible.
+  static bool predicts(const Spec& spec, const Options& opt, bool warm) {
+    if (!warm || !opt.predictor_step || spec.anchor != WindowAnchor::relative) return false;
+    if (!(spec.input_weight.array() > Scalar(0)).all()) return false;
+    if (spec.state_regularisation == Scalar(0) && spec.control_regularisation == Scalar(0))
+      return false;
+    for (int i = 0; i < N; ++i)
+      if (spec.window[i].begin < spec.window[i].end && spec.window[i].begin < K) return true;
+    return false;
+  }
+
+  // A row broken with its penalty at the cap ends the solve (penalty_cap)
+  // before any multiplier update, so such a row never gets a lambda step.
+  // In a warm re-solve whose start met every row, the game was feasible one
+  // step ago and a row the iteration broke is one its multiplier can mend:
+  // while the row's violation still shrinks by violation_shrink from one
+  // update to the next (the first counts: a re-solve starts unmeasured),
+  // lambda steps on. After the predictor's first step 20 of the
+  // intersection's first 50 re-solves at T_adv 1 s ended on penalty_cap,
+  // 3 with these steps.
+  // Not from an infeasible start: there a lambda step of 1e6 x the
+  // violation is too large (oncoming's receding re-solves at T_adv 2.5 s
+  // took three times the iterations and ended further outside).
+  static bool still_shrinking_from_feasible(const Options& opt, const WS& ws, bool feasible_warm,
+                                            int r, Scalar now) {
+    return feasible_warm && opt.warm_cap_steps && now <= opt.violation_shrink * ws.row_violation[r];
   }
 
   // stalled: no step inside the trust region even with damping; the iterate
@@ -344,6 +386,7 @@ class IlqSolver {
     // (vigil-anytime, intersection at T_adv 1 s, five iterations: rows
     // broken by 8.8e-2 where the shifted plan met them).
     keep_if_best(ws, opt, violation);
+    const bool start_met = violation <= opt.tol_constraint;
     // Inexact augmented Lagrangian: while constraints are still far from met,
     // the inner loop stops at a looser trajectory tolerance; only the last
     // solve before success is held to tol_x.
@@ -354,7 +397,9 @@ class IlqSolver {
     for (int outer = 0;; ++outer) {
       if (violation <= opt.backoff_below) ws.backoff = opt.constraint_backoff;
       // The LQ step at the solution under this outer iteration's multipliers.
-      const Sweep start = sweep_solution(spec, ws, service);
+      const bool predictor = outer == 0 && predicts(spec, opt, warm);
+      if (predictor) st.predicted = true;
+      const Sweep start = sweep_solution(spec, ws, service, !predictor);
       if (!start.finite) {
         status = SolveStatus::diverged;
         st.stop = StopReason::diverged;
@@ -384,7 +429,9 @@ class IlqSolver {
       // and max_violation tells whether the plan meets them.
       bool capped = false;
       for (int r = 0; r < spec.num_rows; ++r)
-        if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max) capped = true;
+        if (row_now[r] > opt.tol_constraint && ws.mu[r] >= opt.mu_max &&
+            !still_shrinking_from_feasible(opt, ws, warm && start_met, r, row_now[r]))
+          capped = true;
       if (inner == Inner::budget && st.iterations >= opt.max_iterations) {
         status = capped ? SolveStatus::infeasible : SolveStatus::max_iterations;
         st.stop = StopReason::iteration_budget;

@@ -64,6 +64,14 @@ struct SolverOptions {
   // A row's mu grows only when its violation did not shrink by this factor.
   Scalar violation_shrink = Scalar(0.25);
   Scalar divergence_bound = Scalar(1e6);  // |x| beyond this counts as diverged
+  // A warm re-solve of a new game (a relative window that is not empty)
+  // takes its first step without the numerical regularisation
+  // (IlqSolver::predicts; planner/EXPERIMENTS.md, "The predictor step").
+  bool predictor_step = true;
+  // ... and, from a start that met every row, a row at the penalty cap
+  // still gets lambda steps while its violation shrinks
+  // (IlqSolver::still_shrinking_from_feasible).
+  bool warm_cap_steps = true;
   ColdStart cold_start = ColdStart::settle;
   // Settling: every player's actuator states (a car's steering angle and
   // acceleration) decay at this rate (1/s) instead of being held, so a start

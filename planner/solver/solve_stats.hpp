@@ -20,6 +20,7 @@ struct SolveStats {
   int regularised_steps = 0;  // LQ steps whose S needed a diagonal shift
   bool warm_started = false;
   bool warm_dropped = false;  // the warm strategy's rollout left the trust region: solved cold
+  bool predicted = false;     // the first step was the unregularised predictor (predictor_step)
   StopReason stop = StopReason::none;  // what ended the iteration
   // Max over rows and steps 1..K of c (<= 0 feasible); infinite when the
   // solve returned no plan.

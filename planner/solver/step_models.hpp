@@ -77,7 +77,8 @@ template <typename Spec, typename Row>
 void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
                   const typename Spec::P::Control* u, const Row* lambda, const Row* mu, Order order,
                   QuadraticModel<typename Spec::P>& q,
-                  typename Spec::Scalar backoff = typename Spec::Scalar(0)) {
+                  typename Spec::Scalar backoff = typename Spec::Scalar(0),
+                  bool regularise = true) {
   using Scalar = typename Spec::Scalar;
   using P = typename Spec::P;
   q.set_zero();
@@ -131,9 +132,9 @@ void quadraticise(const Spec& spec, int k, const typename Spec::P::State& x,
       const auto wi = spec.input_weight.template segment<mi>(ci);
       q.value[i] += Scalar(0.5) * ui.cwiseProduct(wi).dot(ui);
     });
-    if (hess) q.R.array() += spec.control_regularisation;
+    if (hess && regularise) q.R.array() += spec.control_regularisation;
   }
-  if (hess && spec.state_regularisation != Scalar(0))
+  if (hess && regularise && spec.state_regularisation != Scalar(0))
     for (int i = 0; i < P::N; ++i) q.Q[i].diagonal().array() += spec.state_regularisation;
 }
 

@@ -24,6 +24,7 @@ void expect_every_resolve_converges_fast(Spec& spec) {
   EXPECT_EQ(run.count[int(SolveStatus::converged)], test::kResolves);
   EXPECT_EQ(run.dishonest, 0);
   EXPECT_LE(test::mean_warm(run), run.cold_iterations / 10.0);
+  EXPECT_EQ(run.predicted, 0) << "the re-solve is the old game's subgame: nothing to predict";
 }
 
 // T_adv = 0, the three players cooperative. Measured (ec1e0ad): cold 147
@@ -48,6 +49,72 @@ TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
   static auto spec = scenario::intersection<double, 150>(5);
   spec.anchor = WindowAnchor::absolute;
   expect_every_resolve_converges_fast(spec);
+}
+
+// T_adv = 0.5 s with the relative window, as the firmware runs it: every
+// re-solve is a new game (its window covers one more step of the shifted
+// plan), and each starts with the unregularised predictor step
+// (IlqSolver::predicts). Measured (2026-12-24): 199 of 200 converged,
+// median 18 iterations (mean 22.5), every plan within its rows; with
+// `predictor_step` off all 200 converge in a median of 114 (mean 106) and
+// this test fails on the median.
+TEST(IntersectionRecedingHorizon, RelativeWindowReSolvesStartFromAPredictor) {
+  static auto spec = scenario::intersection<double, 150>(5);
+  const test::Record run = test::receding(spec);
+  std::cout << "[          ] " << run << "; median " << test::median_warm(run) << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.predicted, test::kResolves);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_GE(run.count[int(SolveStatus::converged)], 190);
+  EXPECT_LE(run.max_violation_after_first_converged, SolverOptions<double>{}.tol_constraint);
+  EXPECT_LE(test::median_warm(run), 30);
+}
+
+// T_adv = 1 s, relative window. The predictor's first step leaves some
+// re-solves on a row broken at the penalty cap, and those need the lambda
+// steps a feasible start allows there (warm_cap_steps). Measured
+// (2026-12-24): 190 of 200 converged, median 18 (mean 46.9); without the
+// cap steps 173 converge (this test fails on the count); without the
+// predictor 197 in a median of 96 (it fails on the median), and without
+// either (338817d) 191 in 96.
+TEST(IntersectionRecedingHorizon, RelativeWindowAtTAdv1ReSolvesMostlyConvergeFast) {
+  static auto spec = scenario::intersection<double, 150>(10);
+  const test::Record run = test::receding(spec);
+  std::cout << "[          ] " << run << "; median " << test::median_warm(run) << '\n';
+  expect_no_failure(run);
+  ASSERT_EQ(run.cold_status, SolveStatus::converged);
+  EXPECT_EQ(run.dishonest, 0);
+  EXPECT_GE(run.count[int(SolveStatus::converged)], 185);
+  EXPECT_LE(run.max_violation_after_first_converged, SolverOptions<double>{}.tol_constraint);
+  EXPECT_LE(test::median_warm(run), 30);
+}
+
+// The predictor needs every R_ii positive: with an input weight of 0 the
+// unregularised S may be singular, so that re-solve is regularised from
+// its first step, and still finite. Off in the options, it is off.
+TEST(IntersectionRecedingHorizon, NoPredictorWithoutAPositiveInputWeightOrWhenSwitchedOff) {
+  using Solver = IlqSolver<scenario::IntersectionSpec<double, 150>>;
+  static Solver::WS ws, shifted;
+  auto spec = scenario::intersection<double, 150>(5);
+  SolverOptions<double> opt;
+  ASSERT_EQ(Solver::solve(spec, ws, opt).status, SolveStatus::converged);
+  EXPECT_FALSE(ws.stats.predicted) << "a cold solve has no equilibrium to predict from";
+  spec.x0 = ws.solution.x[1];
+  shift_solution(spec, ws, 1);
+  shifted = ws;
+  EXPECT_TRUE(Solver::resolve(spec, ws, opt).predicted);
+  ws = shifted;
+  opt.predictor_step = false;
+  const auto& off = Solver::resolve(spec, ws, opt);
+  EXPECT_FALSE(off.predicted);
+  EXPECT_EQ(off.status, SolveStatus::converged);
+  ws = shifted;
+  opt.predictor_step = true;
+  spec.input_weight(0) = 0.0;  // the ego's steering rate: free but for the regularisation
+  const auto& zero = Solver::resolve(spec, ws, opt);
+  EXPECT_FALSE(zero.predicted);
+  EXPECT_TRUE(test::finite(ws));
 }
 
 // A re-solve stopped early (by its budget here, by a deadline in the loop)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ostream>
 
@@ -35,6 +36,8 @@ struct Record {
   int non_finite = 0;        // re-solves with a NaN/Inf anywhere in the result
   int window_errors = 0;     // re-solves whose adversarial window is not where it should be
   int first_converged = -1;  // first re-solve that converged
+  int predicted = 0;         // re-solves whose first step was the predictor
+  std::array<int, kResolves> iterations{};  // of each re-solve
   int dishonest = 0;         // "converged" with a constraint violated beyond tol
   // From the first convergence on: worst violation.
   double max_violation_after_first_converged = -1e300;
@@ -51,10 +54,9 @@ typename IlqSolver<Spec>::WS& workspace() {
 // Failures are counted rather than asserted one by one, so that a bad run
 // prints one line per kind of failure.
 template <typename Spec>
-Record receding(Spec& spec) {
+Record receding(Spec& spec, const SolverOptions<double>& opt = {}) {
   using Solver = IlqSolver<Spec>;
   auto& ws = workspace<Spec>();
-  const SolverOptions<double> opt;
   Record run;
   const auto& cold = Solver::solve(spec, ws, opt);
   run.cold_iterations = cold.iterations;
@@ -76,6 +78,8 @@ Record receding(Spec& spec) {
     run.non_finite += nan;
     if ((failed || nan) && run.first_failure < 0) run.first_failure = r;
     run.warm_iterations += st.iterations;
+    run.iterations[r - 1] = st.iterations;
+    run.predicted += st.predicted;
     run.max_warm_iterations = std::max(run.max_warm_iterations, st.iterations);
     ++run.count[int(st.status)];
     if (st.status == SolveStatus::converged && run.first_converged < 0) run.first_converged = r;
@@ -113,5 +117,11 @@ inline std::ostream& operator<<(std::ostream& os, const Record& run) {
 }
 
 inline double mean_warm(const Record& run) { return double(run.warm_iterations) / kResolves; }
+
+inline int median_warm(const Record& run) {
+  std::array<int, kResolves> sorted = run.iterations;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[kResolves / 2];
+}
 
 }  // namespace vigil::planner::test
