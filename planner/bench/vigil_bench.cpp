@@ -2,6 +2,10 @@
 // built-in games (Release, one thread). Prints numbers; asserts nothing.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
+
 #include "lq_flops.hpp"
 #include "planner/prebuilt/kernels.hpp"
 #include "planner/scenarios/intersection.hpp"
@@ -74,6 +78,48 @@ void warm(benchmark::State& state, Spec (*make)(int), double t_adv_s,
   report<Spec>(state, its, G::ws.stats);
 }
 
+// The loop's re-solves: from the cold plan, kReceding receding re-solves in
+// a row, each from the last one's plan shifted by one step (as the warm
+// row's one, and as the firmware does with the relative window). Each is
+// timed alone; the counters give their median time and iterations, which
+// the single warm row above cannot: its one re-solve is the first after a
+// cold solve.
+constexpr int kReceding = 50;
+
+template <typename Spec>
+void receding(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
+  using G = Game<Spec>;
+  G::spec = make(steps_before(t_adv_s, 0.1));
+  SolverOptions<double> opt;
+  G::Solver::solve(G::spec, G::warm, opt);
+  std::array<double, kReceding> ms{};
+  std::array<int, kReceding> its{};
+  int converged = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    G::ws = G::warm;
+    Spec spec = G::spec;
+    converged = 0;
+    state.ResumeTiming();
+    for (int r = 0; r < kReceding; ++r) {
+      spec.x0 = G::ws.solution.x[1];
+      shift_solution(spec, G::ws, 1);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto& st = G::Solver::resolve(spec, G::ws, opt);
+      ms[r] =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      its[r] = st.iterations;
+      converged += st.status == SolveStatus::converged;
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  std::sort(its.begin(), its.end());
+  state.counters["median_resolve_ms"] = ms[kReceding / 2];
+  state.counters["median_iterations"] = its[kReceding / 2];
+  state.counters["max_iterations"] = its[kReceding - 1];
+  state.counters["converged"] = converged;
+}
+
 // The LQ feedback Nash recursion alone over the K steps of a solved game's
 // linearisation: achieved GFLOP/s of the backward pass.
 template <typename Spec>
@@ -133,6 +179,9 @@ using namespace vigil::planner::scenario;
   BENCHMARK_CAPTURE(warm, name##_absolute, make, t_adv, WindowAnchor::absolute) \
       ->Unit(benchmark::kMillisecond);
 
+#define VIGIL_BENCH_RECEDING(name, make, t_adv) \
+  BENCHMARK_CAPTURE(receding, name, make, t_adv)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // Each game at the first point of its sweep (where every game converges) and
 // at a middle one (scenarios.md).
 VIGIL_BENCH_GAME(oncoming_K100_tadv0, (&oncoming<double, 100>), 0.0)
@@ -149,6 +198,10 @@ VIGIL_BENCH_WARM_ABSOLUTE(oncoming_K150_tadv2p5, (&oncoming<double, 150>), 2.5)
 VIGIL_BENCH_WARM_ABSOLUTE(intersection_K100_tadv0p5, (&intersection<double, 100>), 0.5)
 VIGIL_BENCH_WARM_ABSOLUTE(intersection_K150_tadv0p5, (&intersection<double, 150>), 0.5)
 VIGIL_BENCH_WARM_ABSOLUTE(merge_K150_tadv1, (&merge<double, 150>), 1.0)
+VIGIL_BENCH_RECEDING(oncoming_K150_tadv0, (&oncoming<double, 150>), 0.0)
+VIGIL_BENCH_RECEDING(intersection_K150_tadv0, (&intersection<double, 150>), 0.0)
+VIGIL_BENCH_RECEDING(intersection_K150_tadv0p5, (&intersection<double, 150>), 0.5)
+VIGIL_BENCH_RECEDING(intersection_K150_tadv1, (&intersection<double, 150>), 1.0)
 
 }  // namespace
 
