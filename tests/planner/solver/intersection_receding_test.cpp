@@ -51,43 +51,41 @@ TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
   expect_every_resolve_converges_fast(spec);
 }
 
-// T_adv = 0.5 s with the relative window, as the firmware runs it: every
-// re-solve is a new game (its window covers one more step of the shifted
-// plan), and each starts with the unregularised predictor step
-// (IlqSolver::predicts). Measured (2026-12-24): 199 of 200 converged,
-// median 18 iterations (mean 22.5), every plan within its rows; with
-// `predictor_step` off all 200 converge in a median of 114 (mean 106) and
-// this test fails on the median.
-TEST(IntersectionRecedingHorizon, RelativeWindowReSolvesStartFromAPredictor) {
-  static auto spec = scenario::intersection<double, 150>(5);
+// The relative window, as the firmware runs it: every re-solve is a new
+// game (its window covers one more step of the shifted plan), each starts
+// with the predictor step (IlqSolver::predicts), and at least
+// `min_converged` of them converge, in a median of 30 iterations or fewer.
+template <typename Spec>
+void expect_new_games_mostly_converge_fast(Spec& spec, int min_converged) {
   const test::Record run = test::receding(spec);
   std::cout << "[          ] " << run << "; median " << test::median_warm(run) << '\n';
   expect_no_failure(run);
   ASSERT_EQ(run.cold_status, SolveStatus::converged);
   EXPECT_EQ(run.predicted, test::kResolves);
   EXPECT_EQ(run.dishonest, 0);
-  EXPECT_GE(run.count[int(SolveStatus::converged)], 190);
+  EXPECT_GE(run.count[int(SolveStatus::converged)], min_converged);
   EXPECT_LE(run.max_violation_after_first_converged, SolverOptions<double>{}.tol_constraint);
   EXPECT_LE(test::median_warm(run), 30);
 }
 
-// T_adv = 1 s, relative window. The predictor's first step leaves some
-// re-solves on a row broken at the penalty cap, and those need the lambda
-// steps a feasible start allows there (warm_cap_steps). Measured
-// (2026-12-24): 190 of 200 converged, median 18 (mean 46.9); without the
-// cap steps 173 converge (this test fails on the count); without the
-// predictor 197 in a median of 96 (it fails on the median), and without
-// either (338817d) 191 in 96.
+// T_adv = 0.5 s. Measured (2026-12-24): 199 of 200 converged, median 18
+// iterations (mean 22.5), every plan within its rows; with `predictor_step`
+// off all 200 converge in a median of 114 (mean 106) and this test fails
+// on the median.
+TEST(IntersectionRecedingHorizon, RelativeWindowReSolvesStartFromAPredictor) {
+  static auto spec = scenario::intersection<double, 150>(5);
+  expect_new_games_mostly_converge_fast(spec, 190);
+}
+
+// T_adv = 1 s. The predictor's first step leaves some re-solves on a row
+// broken at the penalty cap, and those need the lambda steps a feasible
+// start allows there (warm_cap_steps). Measured (2026-12-24): 190 of 200
+// converged, median 18 (mean 46.9); without the cap steps 173 converge
+// (this test fails on the count); without the predictor 197 in a median of
+// 96 (it fails on the median), and without either (338817d) 191 in 96.
 TEST(IntersectionRecedingHorizon, RelativeWindowAtTAdv1ReSolvesMostlyConvergeFast) {
   static auto spec = scenario::intersection<double, 150>(10);
-  const test::Record run = test::receding(spec);
-  std::cout << "[          ] " << run << "; median " << test::median_warm(run) << '\n';
-  expect_no_failure(run);
-  ASSERT_EQ(run.cold_status, SolveStatus::converged);
-  EXPECT_EQ(run.dishonest, 0);
-  EXPECT_GE(run.count[int(SolveStatus::converged)], 185);
-  EXPECT_LE(run.max_violation_after_first_converged, SolverOptions<double>{}.tol_constraint);
-  EXPECT_LE(test::median_warm(run), 30);
+  expect_new_games_mostly_converge_fast(spec, 185);
 }
 
 // The predictor needs every R_ii positive: with an input weight of 0 the
