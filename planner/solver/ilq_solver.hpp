@@ -120,13 +120,12 @@ class IlqSolver {
 
   // One backward sweep over ws.solution: linearise and quadraticise every
   // step, solve the LQ feedback Nash step into (ws.gain, ws.alpha), and
-  // measure the merit (math.md §6.5) under the new gains. `regularise`
+  // measure the merit (math.md §6.5) under the new gains. ws.regularise
   // false leaves the spec's numerical regularisation out (predicts()).
-  static Sweep sweep_solution(const Spec& spec, WS& ws, const ServiceHook& service,
-                              bool regularise = true) {
+  static Sweep sweep_solution(const Spec& spec, WS& ws, const ServiceHook& service) {
     const Trajectory<P>& traj = ws.solution;
     quadraticise(spec, K, traj.x[K], static_cast<const typename P::Control*>(nullptr),
-                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff, regularise);
+                 &ws.lambda[K], &ws.mu, Order::hessian, ws.quad, ws.backoff, ws.regularise);
     for (int i = 0; i < N; ++i) {
       ws.value.Z[i] = ws.quad.Q[i];
       ws.value.zeta[i] = ws.quad.l[i];
@@ -143,7 +142,7 @@ class IlqSolver {
       else
         joint_step(spec, traj.x[k], traj.u[k], x_next, &ws.lin);
       quadraticise(spec, k, traj.x[k], &traj.u[k], &ws.lambda[k], &ws.mu, Order::hessian, ws.quad,
-                   ws.backoff, regularise);
+                   ws.backoff, ws.regularise);
       ws.quad.R.array() += ws.damping;
       const auto lq =
           lq_feedback_nash_step(ws.lin, ws.quad, ws.value, ws.gain[k], ws.alpha[k], joint);
@@ -399,7 +398,9 @@ class IlqSolver {
       // The LQ step at the solution under this outer iteration's multipliers.
       const bool predictor = outer == 0 && predicts(spec, opt, warm);
       if (predictor) st.predicted = true;
-      const Sweep start = sweep_solution(spec, ws, service, !predictor);
+      ws.regularise = !predictor;
+      const Sweep start = sweep_solution(spec, ws, service);
+      ws.regularise = true;
       if (!start.finite) {
         status = SolveStatus::diverged;
         st.stop = StopReason::diverged;

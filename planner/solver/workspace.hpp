@@ -62,6 +62,11 @@ struct Workspace {
 
   Scalar damping = Scalar(0);  // Levenberg-Marquardt term on R_ii, adapted per iteration
   Scalar backoff = Scalar(0);  // margin the penalties aim inside every bound, this solve
+  // False for the sweep of a predictor step (IlqSolver::predicts): the
+  // spec's numerical regularisation is left out of that LQ model. State,
+  // not a sweep argument: a constant argument made GCC clone the whole
+  // sweep (+4.4 KB of M7 .text, 5 % slower re-solves there).
+  bool regularise = true;
   SolveStats<Scalar, P::N, MaxMerit> stats;
   bool has_solution = false;  // a solution exists to warm-start from
 };
