@@ -108,6 +108,12 @@ TEST(DdsLink, FirstStatusesWaitForTheFirstSubscriber) {
       << "received " << got.status.size();
   ASSERT_EQ(got.status.size(), kStatus);
   for (std::uint32_t s = 0; s < kStatus; ++s) EXPECT_EQ(got.status[s].seq, s);
+  // The writer thread counts a write once dds_write has returned, and a
+  // reader in this process can hold the sample before that: the count may
+  // trail what was received by one (4 of 5 in a clean CI run of 8fedfeb).
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (pub.status_written() < kStatus && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(pub.status_written(), kStatus);
 }
 
