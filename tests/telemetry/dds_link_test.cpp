@@ -69,7 +69,7 @@ TEST(DdsLink, LateSubscriberGetsTheNewestStatus) {
   ASSERT_TRUE(pub.start(test_domain(), error)) << error;
   constexpr std::uint32_t kStatus = 50;
   for (std::uint32_t s = 0; s < kStatus; ++s) ASSERT_TRUE(pub.publish(status(s)));
-  while (pub.status_written() < kStatus) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_written(pub, kStatus);
   // Only now does anyone subscribe.
   hal::dds::TelemetrySubscriber sub;
   ASSERT_TRUE(sub.start(test_domain(), error)) << error;
@@ -108,12 +108,9 @@ TEST(DdsLink, FirstStatusesWaitForTheFirstSubscriber) {
       << "received " << got.status.size();
   ASSERT_EQ(got.status.size(), kStatus);
   for (std::uint32_t s = 0; s < kStatus; ++s) EXPECT_EQ(got.status[s].seq, s);
-  // The writer thread counts a write once dds_write has returned, and a
-  // reader in this process can hold the sample before that: the count may
-  // trail what was received by one (4 of 5 in a clean CI run of 8fedfeb).
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (pub.status_written() < kStatus && std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // The count may trail what was received by one (4 of 5 in a clean CI
+  // run of 8fedfeb): wait_written.
+  wait_written(pub, kStatus);
   EXPECT_EQ(pub.status_written(), kStatus);
 }
 
@@ -124,9 +121,7 @@ TEST(DdsLink, WithNobodyListeningStatusesAreWrittenAfterTheWait) {
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(pub.start(test_domain(), error)) << error;
   ASSERT_TRUE(pub.publish(status(0)));
-  const auto end = t0 + std::chrono::seconds(10);
-  while (pub.status_written() < 1 && std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_written(pub, 1);
   EXPECT_EQ(pub.status_written(), 1u);
   EXPECT_EQ(pub.max_subscribers(), 0);
   EXPECT_GE(std::chrono::steady_clock::now() - t0,

@@ -55,4 +55,17 @@ inline bool wait_matched(const hal::dds::DdsTelemetry& pub,
   return true;
 }
 
+// Waits until the publisher's writer thread has written n statuses; false on
+// timeout. It counts a write once dds_write has returned, so a subscriber in
+// this process can hold the sample before the count says so.
+inline bool wait_written(const hal::dds::DdsTelemetry& pub, std::uint64_t n,
+                         double timeout_s = 10) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (pub.status_written() < n) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 }  // namespace vigil::test

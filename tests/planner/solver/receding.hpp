@@ -54,9 +54,10 @@ typename IlqSolver<Spec>::WS& workspace() {
 // Failures are counted rather than asserted one by one, so that a bad run
 // prints one line per kind of failure.
 template <typename Spec>
-Record receding(Spec& spec, const SolverOptions<double>& opt = {}) {
+Record receding(Spec& spec) {
   using Solver = IlqSolver<Spec>;
   auto& ws = workspace<Spec>();
+  const SolverOptions<double> opt;
   Record run;
   const auto& cold = Solver::solve(spec, ws, opt);
   run.cold_iterations = cold.iterations;
