@@ -22,15 +22,13 @@ double ego_distance_m(const Traj& a, const Traj& b, int k, int other_offset) {
   return std::sqrt(dx * dx + dy * dy);
 }
 
-// plan.x[0] must be spec.x0; `prediction` is scratch, overwritten.
+// plan.x[0] must be spec.x0; `prediction` holds the others' benign
+// prediction over `steps` (only their part is read).
 template <typename Spec, typename Traj>
-bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps,
-                                   double tolerance_m, Traj& prediction,
-                                   const planner::ServiceHook& service = {}) {
+bool keeps_clear_of_prediction(const Spec& spec, const Traj& plan, const Traj& prediction,
+                               int steps, double tolerance_m) {
   using P = typename Spec::P;
   steps = std::min(steps, P::K);
-  // Only the others' part of the prediction is read: the ego's controls are zero.
-  planner::control::predict_benign(spec, steps, typename Spec::Scalar(0), prediction, service);
   for (int r = 0; r < spec.num_rows; ++r) {
     const auto& row = spec.rows[r];
     if (row.owner != 0 || row.kind != planner::RowKind::proximity) continue;
@@ -41,6 +39,17 @@ bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps
       if (ego_distance_m(plan, prediction, k, o) < required_m) return false;
   }
   return true;
+}
+
+// The same with the prediction made here; `prediction` is scratch.
+template <typename Spec, typename Traj>
+bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps,
+                                   double tolerance_m, Traj& prediction,
+                                   const planner::ServiceHook& service = {}) {
+  steps = std::min(steps, Spec::P::K);
+  // The ego's controls are zero: only the others' part is read.
+  planner::control::predict_benign(spec, steps, typename Spec::Scalar(0), prediction, service);
+  return keeps_clear_of_prediction(spec, plan, prediction, steps, tolerance_m);
 }
 
 }  // namespace vigil::firmware

@@ -7,6 +7,15 @@
 
 namespace vigil::firmware {
 
+// The bodies the loop keeps apart (firmware/body_clearance.hpp), as the
+// SIL's models have them (sim_mujoco/models/car.xml, pedestrian.xml).
+struct BodyGeometry {
+  double car_rear_overhang_m = 0.3;  // behind the rear axle, the car's reference point
+  double car_length_m = 4.6;
+  double car_width_m = 1.8;
+  double pedestrian_radius_m = 0.3;
+};
+
 struct LoopConfig {
   hal::Micros replan_period_us = 100000;  // one planner step (dt = 0.1 s) per cycle
   hal::Micros command_period_us =
@@ -29,6 +38,11 @@ struct LoopConfig {
   // user's benign prediction than their proximity row asks (firmware/
   // benign_clearance.hpp); the same tolerance applies (m).
   hal::Micros clearance_lookahead_us = 5000000;
+  // Every plan, converged or not, is refused when within the time the loop
+  // would take to stop the ego's body comes closer than this to another
+  // road user's body on its benign prediction (firmware/body_clearance.hpp).
+  BodyGeometry bodies{};
+  double body_margin_m = 0.5;
 
   // Actuator limits on the commanded inputs (the planner's R keeps plans
   // well inside them; an infeasible or unconverged one may not).
@@ -74,7 +88,9 @@ inline ConfigError check(const LoopConfig& c, double planner_dt_s) {
   if (c.max_fallback_cycles < 1 || c.max_iterations < 1 || !(c.safe_stop_decel_m_s2 > 0) ||
       !(c.safe_stop_jerk_m_s3 > 0) || c.max_state_age_us == 0 || !(c.max_steer_rate_rad_s > 0) ||
       !(c.max_jerk_m_s3 > 0) || !(c.conduct_tolerance > 0) || c.clearance_lookahead_us == 0 ||
-      !(c.safe_stop_offset_m >= 0))
+      !(c.safe_stop_offset_m >= 0) || !(c.body_margin_m >= 0) ||
+      !(c.bodies.car_rear_overhang_m >= 0) || !(c.bodies.car_length_m > 0) ||
+      !(c.bodies.car_width_m > 0) || !(c.bodies.pedestrian_radius_m > 0))
     return ConfigError::bad_bound;
   return ConfigError::none;
 }

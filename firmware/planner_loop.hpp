@@ -4,12 +4,14 @@
 // applies the executed strategy u_k - P_k (x - x_k). All memory is inside
 // this object, which targets place in static storage.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <tuple>
 
 #include "firmware/active_plan.hpp"
 #include "firmware/benign_clearance.hpp"
+#include "firmware/body_clearance.hpp"
 #include "firmware/input_validation.hpp"
 #include "firmware/loop_config.hpp"
 #include "firmware/mode_machine.hpp"
@@ -341,12 +343,16 @@ class PlannerLoop {
     return true;
   }
 
-  // The plan keeps clear of the others' benign prediction over the look-ahead
-  // (firmware/benign_clearance.hpp); scratch_ holds the prediction.
-  bool clears_benign_traffic() {
-    return keeps_clear_of_benign_traffic(spec_, ws_.solution,
-                                         int(cfg_.clearance_lookahead_us / step_us_),
-                                         cfg_.conduct_tolerance, scratch_, tick_service());
+  // The others' benign prediction into scratch_, over both checks' horizons.
+  int clearance_steps() const { return int(cfg_.clearance_lookahead_us / step_us_); }
+  int stopping_steps() const {
+    const double steps = stopping_horizon_s(cfg_, double(spec_.x0(3))) * 1e6 / double(step_us_);
+    return int(std::min(double(K), std::ceil(steps)));
+  }
+  void predict_benign_traffic() {
+    planner::control::predict_benign(spec_,
+                                     std::min(K, std::max(clearance_steps(), stopping_steps())),
+                                     Scalar(0), scratch_, tick_service());
   }
 
   // How far a plan is outside its constraints. Slack is not a merit: a plan
@@ -356,7 +362,17 @@ class PlannerLoop {
   bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) {
     using S = planner::SolveStatus;
     if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
-    if (st.status != S::converged && !(conduct_is_sane() && clears_benign_traffic())) return false;
+    predict_benign_traffic();
+    if (!bodies_stay_apart<P>(ws_.solution, scratch_, stopping_steps(), cfg_.bodies,
+                              cfg_.body_margin_m))
+      return false;
+    // An unconverged plan also keeps the distance of the ego's proximity
+    // rows from the prediction (firmware/benign_clearance.hpp).
+    if (st.status != S::converged &&
+        !(conduct_is_sane() &&
+          keeps_clear_of_prediction(spec_, ws_.solution, scratch_, clearance_steps(),
+                                    cfg_.conduct_tolerance)))
+      return false;
     switch (st.status) {
       case S::converged:
         return true;

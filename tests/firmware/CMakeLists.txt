@@ -16,6 +16,9 @@ vigil_firmware_test(vigil-test-active-plan active_plan_test.cpp)
 # The clearance an unconverged plan keeps from the others' benign prediction.
 vigil_firmware_test(vigil-test-benign-clearance benign_clearance_test.cpp)
 
+# The bodies every plan keeps apart from the others' benign prediction.
+vigil_firmware_test(vigil-test-body-clearance body_clearance_test.cpp)
+
 # The minimal-risk manoeuvre's command, by hand.
 vigil_firmware_test(vigil-test-safe-stop safe_stop_test.cpp)
 

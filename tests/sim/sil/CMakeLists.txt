@@ -133,6 +133,21 @@ foreach(run cooperative:0 cooperative:0.5 cooperative:1 distracted:0 distracted:
     "${check} finite ${runs}/intersection-${b}-${t}")
 endforeach()
 
+# Two intersection runs that hit the left turner with the ego moving
+# until every plan, converged or not, had to keep the ego's body clear of
+# the others' benign prediction for as long as the loop takes to stop
+# (firmware/body_clearance.hpp): distracted at T_adv 1 s, seed 4 (5.6 m/s,
+# a converged plan's swerve into the crossing), and cooperative at T_adv 0
+# with 1 cm of sensor noise, seed 3 (3.4 m/s). Now both stop short.
+sil_test(sil-intersection-distracted-seed4-tadv-1-stops-short
+  "${sil} ${crossing} --behavior distracted --seed 4 --t-adv 1 --out ${runs}/intersection-seed4"
+  "${check} expect ${runs}/intersection-seed4 collision eq false"
+  "${check} finite ${runs}/intersection-seed4")
+sil_test(sil-intersection-noisy-seed3-tadv-0-stops-short
+  "${sil} ${crossing} --behavior cooperative --seed 3 --t-adv 0 --noise-m 0.01 --out ${runs}/intersection-noisy-seed3"
+  "${check} expect ${runs}/intersection-noisy-seed3 collision eq false"
+  "${check} finite ${runs}/intersection-noisy-seed3")
+
 # The paced clock (--compute-scale): computation takes simulated time, so
 # solves meet their deadline as on a target. In lockstep no solve overruns;
 # paced at 1000 x this machine's time every solve after INIT's overruns its
