@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/control/benign_prediction.hpp"
 #include "planner/solver/game_spec.hpp"
 
 namespace vigil::firmware {
@@ -39,17 +38,6 @@ bool keeps_clear_of_prediction(const Spec& spec, const Traj& plan, const Traj& p
       if (ego_distance_m(plan, prediction, k, o) < required_m) return false;
   }
   return true;
-}
-
-// The same with the prediction made here; `prediction` is scratch.
-template <typename Spec, typename Traj>
-bool keeps_clear_of_benign_traffic(const Spec& spec, const Traj& plan, int steps,
-                                   double tolerance_m, Traj& prediction,
-                                   const planner::ServiceHook& service = {}) {
-  steps = std::min(steps, Spec::P::K);
-  // The ego's controls are zero: only the others' part is read.
-  planner::control::predict_benign(spec, steps, typename Spec::Scalar(0), prediction, service);
-  return keeps_clear_of_prediction(spec, plan, prediction, steps, tolerance_m);
 }
 
 }  // namespace vigil::firmware

@@ -24,6 +24,7 @@
 #include "hal/telemetry.hpp"
 #include "hal/vehicle_state.hpp"
 #include "hal/watchdog.hpp"
+#include "planner/control/benign_prediction.hpp"
 #include "planner/solver/constraint_state.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"
