@@ -25,6 +25,7 @@
 #include "hal/vehicle_state.hpp"
 #include "hal/watchdog.hpp"
 #include "planner/control/benign_prediction.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/solver/constraint_state.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"
@@ -72,6 +73,7 @@ class PlannerLoop {
         return InitError::config;
       }
     step_us_ = hal::Micros(double(spec.dt_s) * 1e6 + 0.5);
+    opt_ = planner::scenario::solver_options<Spec>();
     opt_.max_iterations = cfg.max_iterations;
     modes_ = ModeMachine(cfg.max_fallback_cycles);
     const hal::Micros t = hal.clock.now_us();

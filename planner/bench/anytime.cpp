@@ -14,6 +14,7 @@
 
 #include "bench_args.hpp"
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
@@ -66,7 +67,7 @@ template <typename Spec>
 void run(Spec (*make)(int), const Settings& s) {
   using Solver = IlqSolver<Spec>;
   static typename Solver::WS shifted, full, cut;  // too large for the stack
-  const SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   Spec spec = make(steps_before(s.t_adv_s, double(make(0).dt_s)));
   const auto& cold = Solver::solve(spec, shifted, opt);
   std::printf("cold solve: %s, %d iterations, max violation %.2e\n", to_string(cold.status),

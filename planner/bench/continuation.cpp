@@ -16,6 +16,7 @@
 #include "bench_args.hpp"
 #include "own_rows.hpp"
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
@@ -71,7 +72,7 @@ template <typename Spec>
 void walk(Spec (*make)(int), const Settings& s) {
   using Solver = IlqSolver<Spec>;
   static typename Solver::WS warm, cold;  // too large for the stack
-  const SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   const int points = point_count(make, s);
   for (int p = 0; p < points; ++p) {
     double label = 0;

@@ -11,6 +11,7 @@
 
 #include "bench_args.hpp"
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
@@ -56,7 +57,7 @@ template <typename Spec>
 void run_point(const char* game, Spec (*make)(int), double t_adv_s, const Settings& s) {
   using Solver = IlqSolver<Spec>;
   static typename Solver::WS ws;  // too large for the stack
-  const SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   std::mt19937 rng(s.seed);
   const double dt_s = double(make(0).dt_s);
   const Spec nominal = make(steps_before(t_adv_s, dt_s));

@@ -8,6 +8,7 @@
 
 #include "lq_flops.hpp"
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/merge.hpp"
 #include "planner/scenarios/oncoming.hpp"
@@ -40,7 +41,7 @@ template <typename Spec>
 void cold(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
   using G = Game<Spec>;
   G::spec = make(steps_before(t_adv_s, 0.1));
-  SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   int its = 0;
   for (auto _ : state) {
     const auto& st = G::Solver::solve(G::spec, G::ws, opt);
@@ -61,7 +62,7 @@ void warm(benchmark::State& state, Spec (*make)(int), double t_adv_s,
   using G = Game<Spec>;
   G::spec = make(steps_before(t_adv_s, 0.1));
   G::spec.anchor = anchor;
-  SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   G::Solver::solve(G::spec, G::warm, opt);
   Spec shifted = G::spec;
   shifted.x0 = G::warm.solution.x[1];
@@ -90,7 +91,7 @@ template <typename Spec>
 void receding(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
   using G = Game<Spec>;
   G::spec = make(steps_before(t_adv_s, 0.1));
-  SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   G::Solver::solve(G::spec, G::warm, opt);
   std::array<double, kReceding> ms{};
   std::array<int, kReceding> its{};
@@ -128,7 +129,7 @@ void backward(benchmark::State& state, Spec (*make)(int), double t_adv_s) {
   using P = typename Spec::P;
   constexpr int K = P::K;
   G::spec = make(steps_before(t_adv_s, 0.1));
-  SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   G::Solver::solve(G::spec, G::ws, opt);
   static std::array<LinearModel<P>, K> lin;
   static std::array<QuadraticModel<P>, K + 1> quad;

@@ -270,11 +270,11 @@ class IlqSolver {
   template <typename Deadline>
   static Inner inner_solve(const Spec& spec, WS& ws, const Options& opt, Deadline& deadline,
                            const ServiceHook& service, Scalar& merit0, Scalar violation,
-                           Scalar tol_x, bool polishing) {
+                           Scalar tol_x, bool polishing, int budget) {
     Stats& st = ws.stats;
     using Rows = std::array<Scalar, Spec::kMaxRows>;
     Scalar eta_cap = Scalar(1), last_change = Scalar(0);
-    for (int it = 0; it < opt.max_inner_iterations; ++it) {
+    for (int it = 0; it < budget; ++it) {
       if (st.iterations >= opt.max_iterations) return Inner::budget;
       if (deadline.expired()) return Inner::deadline;
       ++st.iterations;
@@ -392,6 +392,7 @@ class IlqSolver {
     Scalar tol_inner = opt.tol_x_loose;
     bool stalled_before = false;
     bool polishing = false;
+    const int inner_budget = warm ? opt.max_inner_iterations : opt.max_inner_iterations_cold;
     ws.backoff = Scalar(0);
     for (int outer = 0;; ++outer) {
       if (violation <= opt.backoff_below) ws.backoff = opt.constraint_backoff;
@@ -408,8 +409,8 @@ class IlqSolver {
       }
       Scalar merit0 = st.merit = start.merit;
       if (outer == 0) ws.best_merit = merit0;  // the best so far is the start
-      const Inner inner =
-          inner_solve(spec, ws, opt, deadline, service, merit0, violation, tol_inner, polishing);
+      const Inner inner = inner_solve(spec, ws, opt, deadline, service, merit0, violation,
+                                      tol_inner, polishing, inner_budget);
       const auto v = max_violation(spec, ws.solution, 1, &row_now);
       violation = v.max;  // multiplier updates leave the trajectory as it is
       keep_if_best(ws, opt, v.max);

@@ -14,9 +14,11 @@ enum class ColdStart : std::uint8_t {
   // every other player keeps its own lane at the speed it has at x_0, and
   // the ego settles. Settling leaves the intersection's left turner going
   // straight on, 86 m out of its lane; from this start the intersection's
-  // cold solves take 15 % fewer iterations (0.5 s: 99 instead of 183), but
-  // the warm re-solve after the one at T_adv = 0 takes 19 instead of 10,
-  // past its 8 ms target, so it is not the default (planner/EXPERIMENTS.md).
+  // cold solves take fewer iterations (0.5 s: 99 instead of 183). Not the
+  // default: in oncoming's SIL runs, where a cold restart finds the other
+  // car drifting toward the ego, starting it back in its lane led 18 of the
+  // 20 distracted runs at T_adv 4 s into a collision (settling: none). The
+  // intersection's settings use it (planner/scenarios/game_settings.hpp).
   others_keep_lanes,
 };
 
@@ -24,6 +26,9 @@ template <typename Scalar>
 struct SolverOptions {
   int max_iterations = 400;       // ILQ iterations over all outer iterations
   int max_inner_iterations = 40;  // per augmented-Lagrangian outer iteration
+  // ... in a cold solve (a cold start, or a warm start dropped for one),
+  // whose multipliers start at zero and are far from where they end.
+  int max_inner_iterations_cold = 40;
   int max_outer_iterations = 20;
   int max_halvings = 12;           // feed-forward halvings before the LQ step is damped
   int max_damping_increases = 3;   // Levenberg-Marquardt increases before the step stalls

@@ -77,12 +77,12 @@ template <typename Scalar>
 bool options_valid(const SolverOptions<Scalar>& o) {
   const auto positive = [](Scalar v) { return v > Scalar(0) && std::isfinite(v); };
   const auto non_negative = [](Scalar v) { return v >= Scalar(0) && std::isfinite(v); };
-  return o.max_iterations >= 0 && o.max_inner_iterations >= 1 && o.max_outer_iterations >= 1 &&
-         o.max_halvings >= 0 && o.max_damping_increases >= 0 && positive(o.damping_min) &&
-         positive(o.damping_growth) && o.damping_growth > Scalar(1) && o.trust_radius > Scalar(0) &&
-         non_negative(o.step_violation_slack) && positive(o.step_violation_factor) &&
-         o.step_violation_factor >= Scalar(1) && positive(o.tol_x) &&
-         positive(o.polish_step_floor) && o.polish_step_floor <= Scalar(1) &&
+  return o.max_iterations >= 0 && o.max_inner_iterations >= 1 && o.max_inner_iterations_cold >= 1 &&
+         o.max_outer_iterations >= 1 && o.max_halvings >= 0 && o.max_damping_increases >= 0 &&
+         positive(o.damping_min) && positive(o.damping_growth) && o.damping_growth > Scalar(1) &&
+         o.trust_radius > Scalar(0) && non_negative(o.step_violation_slack) &&
+         positive(o.step_violation_factor) && o.step_violation_factor >= Scalar(1) &&
+         positive(o.tol_x) && positive(o.polish_step_floor) && o.polish_step_floor <= Scalar(1) &&
          positive(o.tol_x_loose) && non_negative(o.tol_merit) && non_negative(o.tol_constraint) &&
          non_negative(o.constraint_backoff) && non_negative(o.backoff_below) &&
          positive(o.inner_tolerance_factor) && positive(o.mu_initial) &&

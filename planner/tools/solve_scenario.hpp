@@ -8,6 +8,7 @@
 #include <string>
 
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/scenario_building.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "scenario_file.hpp"
@@ -39,7 +40,7 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps),
         spec, planner::steps_before(Scalar(args.t_adv_s), spec.dt_s));
   }
 
-  planner::SolverOptions<Scalar> opt;
+  planner::SolverOptions<Scalar> opt = planner::scenario::solver_options<Spec>();
   if (args.max_iterations > 0) opt.max_iterations = args.max_iterations;
   if (args.tol_x > 0) opt.tol_x = Scalar(args.tol_x);
   if (args.polish_step_floor > 0) opt.polish_step_floor = Scalar(args.polish_step_floor);

@@ -4,6 +4,7 @@
 // and the left-turner by moving to the edge of its lane and adjusting speed,
 // and the solver converges at each.
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "sweep_expectations.hpp"
 
@@ -18,7 +19,7 @@ static Spec g_spec;  // the game of the last solve_at
 const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
   Spec& spec = g_spec;
   spec = scenario::intersection<double, 150>(steps_before(t_adv_s, 0.1));
-  return Solver::solve(spec, ws, SolverOptions<double>{});
+  return Solver::solve(spec, ws, scenario::solver_options<Spec>());
 }
 
 TEST(IntersectionSweep, TAdv0ConvergesKeepingSixMetres) {

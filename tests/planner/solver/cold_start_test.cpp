@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/scenarios/oncoming.hpp"
 #include "planner/solver/ilq_solver.hpp"
@@ -123,25 +124,32 @@ TEST(ColdStart, ConvergesFromStatesAlongItsOwnPlan) {
   // k = 1..10, where every car is steering and accelerating. Coasting
   // converged from 1 of the 10 (the ego's frozen steering angle made the
   // first rollout a circle); settling converged from 8 when this test was
-  // written. Today both cold starts converge from all 10.
+  // written. Today both cold starts converge from all 10, and so do the
+  // intersection's settings (the benign start with half the cold inner
+  // budget; from settling that budget converges none of the 10).
   static IlqSolver<Intersection>::WS plan, ws;
   const Intersection spec = scenario::intersection<double, 150>(10);
   ASSERT_EQ(IlqSolver<Intersection>::solve(spec, plan, SolverOptions<double>{}).status,
             SolveStatus::converged);
-  for (const ColdStart start : {ColdStart::others_keep_lanes, ColdStart::settle}) {
+  struct Setting {
+    const char* name;
     SolverOptions<double> opt;
-    opt.cold_start = start;
+  };
+  Setting settings[] = {{"settle", {}},
+                        {"others_keep_lanes", {}},
+                        {"the intersection's settings", scenario::solver_options<Intersection>()}};
+  settings[1].opt.cold_start = ColdStart::others_keep_lanes;
+  for (const Setting& s : settings) {
     int converged = 0;
     for (int k = 1; k <= 10; ++k) {
       Intersection from = spec;
       from.x0 = plan.solution.x[k];
-      const auto& st = IlqSolver<Intersection>::solve(from, ws, opt);
+      const auto& st = IlqSolver<Intersection>::solve(from, ws, s.opt);
       EXPECT_TRUE(test::solution_is_finite(ws)) << "k = " << k;
       converged += st.status == SolveStatus::converged;
     }
-    EXPECT_GE(converged, 7) << (start == ColdStart::settle ? "settle" : "others_keep_lanes");
-    std::printf("%s: %d of 10 converged\n",
-                start == ColdStart::settle ? "settle" : "others_keep_lanes", converged);
+    EXPECT_GE(converged, 7) << s.name;
+    std::printf("%s: %d of 10 converged\n", s.name, converged);
   }
 }
 

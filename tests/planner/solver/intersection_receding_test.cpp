@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "planner/prebuilt/kernels.hpp"
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/scenarios/intersection.hpp"
 #include "planner/solver/warm_start.hpp"
 #include "receding.hpp"
@@ -117,24 +118,23 @@ TEST(IntersectionRecedingHorizon, NoPredictorWithoutAPositiveInputWeightOrWhenSw
 
 // A re-solve stopped early (by its budget here, by a deadline in the loop)
 // returns the best plan it has seen, and the plan it started from is one
-// of them. T_adv = 1 s, relative window, five iterations: the iterate has
-// left the rows (8.8e-2 at e447df2, before the start counted) while the
-// shifted plan met them. Forty iterations: every row is met again, and the
-// plan is the latest of those that meet them (1.0 cm from the full
-// re-solve's in the ego's first second), not the one with the most room
-// (4.6 cm).
+// of them. T_adv = 1 s, relative window. Five iterations: the iterate
+// has left the rows (8.8e-2 at e447df2, before the start counted) while the
+// shifted plan met them, so the start is what comes back. Thirty (the full
+// re-solve takes 40 since the intersection's own settings): the plan is the
+// latest of those that meet every row, not the one with the most room.
 TEST(IntersectionRecedingHorizon, ReSolveCutShortIsNoWorseThanItsStart) {
   using Solver = IlqSolver<scenario::IntersectionSpec<double, 150>>;
   static Solver::WS ws, shifted;
   auto spec = scenario::intersection<double, 150>(10);
-  const SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<decltype(spec)>();
   ASSERT_EQ(Solver::solve(spec, ws, opt).status, SolveStatus::converged);
   spec.x0 = ws.solution.x[1];
   shift_solution(spec, ws, 1);
   shifted = ws;
   const double start = test::plan_violation(spec, ws.solution);
   ASSERT_LE(start, opt.tol_constraint);
-  for (int budget : {5, 40}) {
+  for (int budget : {5, 30}) {
     ws = shifted;
     SolverOptions<double> cut = opt;
     cut.max_iterations = budget;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "planner/scenarios/game_settings.hpp"
 #include "planner/solver/ilq_solver.hpp"
 #include "planner/solver/warm_start.hpp"
 #include "solver_checks.hpp"
@@ -57,7 +58,7 @@ template <typename Spec>
 Record receding(Spec& spec) {
   using Solver = IlqSolver<Spec>;
   auto& ws = workspace<Spec>();
-  const SolverOptions<double> opt;
+  const SolverOptions<double> opt = scenario::solver_options<Spec>();
   Record run;
   const auto& cold = Solver::solve(spec, ws, opt);
   run.cold_iterations = cold.iterations;
