@@ -16,7 +16,8 @@ const char* const kSolveUsage =
     "SCENARIO.json\n"
     "solver options: --max-iterations N, --tol-x M (convergence step, m, rad, m/s),\n"
     "                --polish-step-floor ETA (in (0, 1]; 1: no relaxed steps),\n"
-    "                --cold-start settle|others-keep-lanes (the first plan of a cold solve)\n";
+    "                --cold-start settle|others-keep-lanes (the first plan of a cold solve;\n"
+    "                by default the game's own: others-keep-lanes for intersection)\n";
 
 namespace {
 
@@ -79,7 +80,7 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
       const std::string start = value;
       if (start != "settle" && start != "others-keep-lanes")
         return "--cold-start is settle or others-keep-lanes, got \"" + start + "\"";
-      args.others_keep_lanes = start == "others-keep-lanes";
+      args.cold_start = start;
     } else if (flag == "--out") {
       args.out = value;
     } else {

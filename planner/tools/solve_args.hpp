@@ -17,7 +17,9 @@ struct SolveArgs {
   int max_iterations = 0;          // 0: the solver's default
   double tol_x = 0;                // 0: the solver's default (m, rad, m/s)
   double polish_step_floor = 0;    // 0: the solver's default; 1: no relaxed steps
-  bool others_keep_lanes = false;  // cold start: the others keep their lanes (ColdStart)
+  // The first plan of a cold solve (ColdStart) as given; empty: the game's own
+  // (planner/scenarios/game_settings.hpp).
+  std::string cold_start;
 };
 
 // Returns an empty string on success or the reason the arguments are wrong.

@@ -12,8 +12,14 @@ add_test(NAME vigil-solve.warm-start-from-own-file
   COMMAND sh -c "'${solve}' --scenario oncoming --t-adv 0 --out '${out}/w0.json' && '${solve}' --scenario oncoming --t-adv 0 --warm-start '${out}/w0.json' --out '${out}/w1.json' && ${check} '${out}/w1.json' --expect-status converged")
 add_test(NAME vigil-solve.cold-start-others-keep-lanes
   COMMAND sh -c "'${solve}' --scenario intersection --t-adv 0.5 --cold-start others-keep-lanes --out '${out}/keep.json' && ${check} '${out}/keep.json' --expect-status converged")
+# The intersection's own start is the benign prediction: asked for settling,
+# the solve must take settling's path (171 iterations at T_adv 0.5 s
+# against 113), not the game's.
+add_test(NAME vigil-solve.cold-start-settle-overrides-the-game
+  COMMAND sh -c "'${solve}' --scenario intersection --t-adv 0.5 --out '${out}/own.json' && '${solve}' --scenario intersection --t-adv 0.5 --cold-start settle --out '${out}/settle.json' && /usr/bin/python3 -c \"import json, sys; its = [json.load(open(f))['iterations'] for f in sys.argv[1:]]; print(its); sys.exit(its[0] == its[1])\" '${out}/own.json' '${out}/settle.json'")
 set_tests_properties(vigil-solve.oncoming-file-is-a-rollout vigil-solve.intersection-file-is-a-rollout
-  vigil-solve.warm-start-from-own-file vigil-solve.cold-start-others-keep-lanes PROPERTIES LABELS solver)
+  vigil-solve.warm-start-from-own-file vigil-solve.cold-start-others-keep-lanes
+  vigil-solve.cold-start-settle-overrides-the-game PROPERTIES LABELS solver)
 
 # Each bad command line must fail with exit code 2 and say what is wrong.
 function(vigil_solve_rejects name pattern)
