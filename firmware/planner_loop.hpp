@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include "firmware/active_plan.hpp"
@@ -272,7 +273,12 @@ class PlannerLoop {
       ++counters_.overruns;
       event(hal::EventCode::overrun, clamp_us(solve_us), t_c);
     }
-    const bool fresh = usable(st, plan_.valid, fallback_violation);
+    const auto refused = refusal(st, plan_.valid, fallback_violation);
+    if (refused) {
+      ++counters_.refused_by_reason[int(*refused)];
+      event(hal::EventCode::plan_refused, std::uint32_t(*refused), t_c);
+    }
+    const bool fresh = !refused;
     cold_next_ = warm && !fresh;
     if (!fresh) {
       ws_holds_guess_ = false;
@@ -301,7 +307,7 @@ class PlannerLoop {
     last_solve_us_ = clamp_us(stopwatch().now_us() - t0);
     solved_ = true;
     last_status_ = st.status;
-    ws_holds_guess_ = usable(st, false, Scalar(0));
+    ws_holds_guess_ = !refusal(st, false, Scalar(0));
     ws_guess_is_plan_ = false;
     mode_changed(hal::Mode::init, modes_.initialised(), t_c);
     resync_ = true;
@@ -362,37 +368,45 @@ class PlannerLoop {
   // that meets every row is as good as one that meets them with room.
   static Scalar excess(Scalar violation) { return violation > Scalar(0) ? violation : Scalar(0); }
 
-  bool usable(const typename Solver::Stats& st, bool warm, Scalar fallback_violation) {
+  // Why a solved plan is not to be executed; nothing when it is.
+  std::optional<hal::PlanRefusal> refusal(const typename Solver::Stats& st, bool warm,
+                                          Scalar fallback_violation) {
     using S = planner::SolveStatus;
-    if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain)) return false;
+    using R = hal::PlanRefusal;
+    if (!ws_.has_solution || !planner::strategy_is_finite(ws_.solution, ws_.gain))
+      return R::no_plan;
     predict_benign_traffic();
     if (!bodies_stay_apart<P>(ws_.solution, scratch_, stopping_steps(), cfg_.bodies,
                               cfg_.body_margin_m))
-      return false;
+      return R::body_clearance;
     // An unconverged plan also keeps the distance of the ego's proximity
     // rows from the prediction (firmware/benign_clearance.hpp).
-    if (st.status != S::converged &&
-        !(conduct_is_sane() &&
-          keeps_clear_of_prediction(spec_, ws_.solution, scratch_, clearance_steps(),
-                                    cfg_.conduct_tolerance)))
-      return false;
+    if (st.status != S::converged) {
+      if (!conduct_is_sane()) return R::conduct;
+      if (!keeps_clear_of_prediction(spec_, ws_.solution, scratch_, clearance_steps(),
+                                     cfg_.conduct_tolerance))
+        return R::benign_clearance;
+    }
     switch (st.status) {
       case S::converged:
-        return true;
+        return std::nullopt;
       case S::infeasible:
         // Flagged and executed, unless it violates the constraints clearly
         // more than the plan already being executed (a solver gone astray).
-        return !warm ||
-               excess(st.max_violation) <= excess(fallback_violation) + cfg_.infeasible_margin;
+        if (!warm ||
+            excess(st.max_violation) <= excess(fallback_violation) + cfg_.infeasible_margin)
+          return std::nullopt;
+        return R::worse_than_fallback;
       case S::max_iterations:
       case S::deadline:
-        return st.iterations >= 1 &&
-               (!warm || excess(st.max_violation) <= excess(fallback_violation));
+        if (st.iterations < 1) return R::no_plan;
+        if (!warm || excess(st.max_violation) <= excess(fallback_violation)) return std::nullopt;
+        return R::worse_than_fallback;
       case S::diverged:
       case S::invalid_input:
-        return false;
+        return R::no_plan;
     }
-    return false;
+    return R::no_plan;
   }
 
   bool exhausted(hal::Micros t_c) const {

@@ -27,6 +27,18 @@ enum class RejectReason : std::uint8_t {
 };
 inline constexpr int kRejectReasons = int(RejectReason::count_);
 
+// Why a cycle's solved plan was not executed (firmware/planner_loop.hpp,
+// usable()); the cycle then falls back to the plan it is executing.
+enum class PlanRefusal : std::uint8_t {
+  no_plan,              // no finite strategy: diverged, invalid input, or no iteration done
+  body_clearance,       // the ego's body would close on another's benign prediction
+  benign_clearance,     // unconverged, and inside its proximity rows of the benign prediction
+  conduct,              // unconverged, and breaking the ego's own lane, speed or steering rows
+  worse_than_fallback,  // unconverged or infeasible, and further outside than the executed plan
+  count_
+};
+inline constexpr int kPlanRefusals = int(PlanRefusal::count_);
+
 // Deadline accounting of the loop (ArduPilot PerfInfo, PX4 perf counters).
 // Times in µs; "solve" is the solver call, "interval" is between cycle starts.
 // The solve counters hold the deadline-bound solves only: INIT's start-up
@@ -60,6 +72,7 @@ struct LoopCounters {
   // Command ticks whose state read failed or was rejected: they applied the
   // plan's feed-forward (in SAFE_STOP, the stop's dead reckoning).
   std::uint32_t tick_inputs_rejected = 0;
+  std::array<std::uint32_t, kPlanRefusals> refused_by_reason{};  // solved plans not executed
 };
 
 struct StatusFrame {
@@ -82,12 +95,13 @@ struct StatusFrame {
 };
 
 enum class EventCode : std::uint8_t {
-  mode_change,     // detail: new mode, from: old mode
-  input_rejected,  // detail: RejectReason
-  fallback,        // detail: consecutive fallback cycles
-  overrun,         // detail: solve µs
-  slip,            // detail: cycles missed
-  infeasible_plan  // detail: 0
+  mode_change,      // detail: new mode, from: old mode
+  input_rejected,   // detail: RejectReason
+  fallback,         // detail: consecutive fallback cycles
+  overrun,          // detail: solve µs
+  slip,             // detail: cycles missed
+  infeasible_plan,  // detail: 0
+  plan_refused      // detail: PlanRefusal
 };
 
 struct EventFrame {
@@ -182,6 +196,24 @@ constexpr const char* to_string(RejectReason r) {
     case RejectReason::stale:
       return "stale";
     case RejectReason::count_:
+      break;
+  }
+  return "?";
+}
+
+constexpr const char* to_string(PlanRefusal r) {
+  switch (r) {
+    case PlanRefusal::no_plan:
+      return "no_plan";
+    case PlanRefusal::body_clearance:
+      return "body_clearance";
+    case PlanRefusal::benign_clearance:
+      return "benign_clearance";
+    case PlanRefusal::conduct:
+      return "conduct";
+    case PlanRefusal::worse_than_fallback:
+      return "worse_than_fallback";
+    case PlanRefusal::count_:
       break;
   }
   return "?";

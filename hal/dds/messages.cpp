@@ -6,8 +6,9 @@ static_assert(vigil_telemetry_kMaxAgents == kMaxAgents);
 static_assert(vigil_telemetry_kMaxAgentStates == kMaxAgentStates);
 static_assert(vigil_telemetry_kPlanKnots == kPlanKnots);
 static_assert(vigil_telemetry_kRejectReasons == kRejectReasons);
+static_assert(vigil_telemetry_kPlanRefusals == kPlanRefusals);
 static_assert(int(vigil_telemetry_MODE_SAFE_STOP) == int(Mode::safe_stop));
-static_assert(int(vigil_telemetry_EVENT_INFEASIBLE_PLAN) == int(EventCode::infeasible_plan));
+static_assert(int(vigil_telemetry_EVENT_PLAN_REFUSED) == int(EventCode::plan_refused));
 
 namespace {
 
@@ -36,6 +37,7 @@ void to_message(const LoopCounters& in, vigil_telemetry_LoopCounters& out) {
   out.telemetry_down_cycles = in.telemetry_down_cycles;
   out.telemetry_lost = in.telemetry_lost;
   out.tick_inputs_rejected = in.tick_inputs_rejected;
+  for (int r = 0; r < kPlanRefusals; ++r) out.refused_by_reason[r] = in.refused_by_reason[r];
 }
 
 vigil_telemetry_Mode mode_of(Mode m) { return vigil_telemetry_Mode(int(m)); }

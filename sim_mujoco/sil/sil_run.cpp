@@ -305,6 +305,10 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   summary["fallbacks"] = k.fallbacks;
   summary["rejected_inputs"] = k.rejected_inputs;
   summary["infeasible_plans"] = k.infeasible_plans;
+  json refused = json::object();  // solved plans not executed, by why (hal::PlanRefusal)
+  for (int r = 0; r < hal::kPlanRefusals; ++r)
+    refused[hal::to_string(hal::PlanRefusal(r))] = k.refused_by_reason[r];
+  summary["refused_plans"] = refused;
   summary["telemetry"] = o.telemetry;
   summary["telemetry_drops"] = k.telemetry_drops;
   summary["telemetry_down_cycles"] = k.telemetry_down_cycles;

@@ -247,8 +247,37 @@ TEST(PlannerLoop, UnconvergedPlanBreakingConductRowsIsRefused) {
   EXPECT_EQ(rig.loop().mode(), Mode::ready);
   EXPECT_FALSE(rig.loop().plan().valid);
   EXPECT_EQ(rig.loop().counters().infeasible_plans, 0u);
+  // Each refusal says why, in the counters and as an event.
+  const auto& refused = rig.loop().counters().refused_by_reason;
+  EXPECT_EQ(refused[int(hal::PlanRefusal::conduct)], 3u);
+  EXPECT_EQ(rig.events_of(hal::EventCode::plan_refused), 3);
+  EXPECT_EQ(rig.telemetry.events.newest().detail, std::uint32_t(hal::PlanRefusal::conduct));
   rig.cycles(cfg.max_fallback_cycles);
   EXPECT_EQ(rig.loop().mode(), Mode::safe_stop);
+}
+
+// A converged plan is refused too when the ego's body would close on
+// another's benign prediction (firmware/body_clearance.hpp). With a margin
+// wider than the road every plan that brings the cars closer is, and the
+// refusals say so; with the default margin the same game is driven.
+TEST(PlannerLoop, PlanClosingOnAnotherBodyIsRefusedAndSaysWhy) {
+  Rig rig;
+  firmware::LoopConfig cfg;
+  cfg.body_margin_m = 100.0;
+  ASSERT_EQ(rig.start(benign(), cfg), Rig::Loop::InitError::none);
+  rig.cycles(4);
+  EXPECT_EQ(rig.loop().last_status(), planner::SolveStatus::converged);
+  EXPECT_FALSE(rig.loop().plan().valid);
+  const auto& refused = rig.loop().counters().refused_by_reason;
+  EXPECT_EQ(refused[int(hal::PlanRefusal::body_clearance)], 3u);
+  EXPECT_EQ(rig.events_of(hal::EventCode::plan_refused), 3);
+  EXPECT_EQ(rig.telemetry.events.newest().detail, std::uint32_t(hal::PlanRefusal::body_clearance));
+
+  Rig driven;
+  ASSERT_EQ(driven.start(benign()), Rig::Loop::InitError::none);
+  driven.cycles(4);
+  EXPECT_TRUE(driven.loop().plan().valid);
+  EXPECT_EQ(driven.events_of(hal::EventCode::plan_refused), 0);
 }
 
 // The same start with the full budget converges: the refusal above is the

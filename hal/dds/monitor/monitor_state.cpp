@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <iterator>
 
 #include "hal/solve_codes.hpp"
 #include "hal/telemetry.hpp"
@@ -30,9 +31,9 @@ const char* mode_name(int mode) {
 }
 
 const char* event_name(int code) {
-  static const char* const names[] = {"mode_change", "input_rejected", "fallback",
-                                      "overrun",     "slip",           "infeasible_plan"};
-  return code >= 0 && code < 6 ? names[code] : "?";
+  static const char* const names[] = {"mode_change", "input_rejected",  "fallback",    "overrun",
+                                      "slip",        "infeasible_plan", "plan_refused"};
+  return code >= 0 && code < int(std::size(names)) ? names[code] : "?";
 }
 
 std::string event_detail(const vigil_telemetry_Event& e) {
@@ -50,6 +51,9 @@ std::string event_detail(const vigil_telemetry_Event& e) {
       return format("%u cycles missed", e.detail);
     case vigil_telemetry_EVENT_INFEASIBLE_PLAN:
       return "executed, flagged";
+    case vigil_telemetry_EVENT_PLAN_REFUSED:
+      return e.detail < unsigned(hal::kPlanRefusals) ? hal::to_string(hal::PlanRefusal(e.detail))
+                                                     : format("reason %u", e.detail);
   }
   return format("%u", e.detail);
 }
@@ -132,6 +136,12 @@ std::string MonitorState::snapshot(int domain, int publishers, Clock::time_point
       "%u\n",
       c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
   // Drops: refused by the publisher's ring; lost: taken, then not written.
+  // Why solved plans were not executed (each such cycle also falls back).
+  const auto* r = c.refused_by_reason;
+  out += format("refused     body %u  benign %u  conduct %u  worse than fallback %u  no plan %u\n",
+                r[int(hal::PlanRefusal::body_clearance)],
+                r[int(hal::PlanRefusal::benign_clearance)], r[int(hal::PlanRefusal::conduct)],
+                r[int(hal::PlanRefusal::worse_than_fallback)], r[int(hal::PlanRefusal::no_plan)]);
   out += format("telemetry   drops %u  lost behind the link %u  link-down cycles %u\n",
                 c.telemetry_drops, c.telemetry_lost, c.telemetry_down_cycles);
   out += format(

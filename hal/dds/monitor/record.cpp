@@ -73,7 +73,9 @@ std::string record_line(const vigil_telemetry_PlannerStatus& s, double rx_s) {
       {"mode_transitions", c.mode_transitions},
       {"telemetry_down_cycles", c.telemetry_down_cycles},
       {"telemetry_lost", c.telemetry_lost},
-      {"tick_inputs_rejected", c.tick_inputs_rejected}};
+      {"tick_inputs_rejected", c.tick_inputs_rejected},
+      {"refused_by_reason",
+       std::vector<std::uint32_t>(std::begin(c.refused_by_reason), std::end(c.refused_by_reason))}};
   return j.dump();
 }
 
