@@ -27,8 +27,9 @@ enum class RejectReason : std::uint8_t {
 };
 inline constexpr int kRejectReasons = int(RejectReason::count_);
 
-// Why a cycle's solved plan was not executed (firmware/planner_loop.hpp,
-// usable()); the cycle then falls back to the plan it is executing.
+// Why a cycle's solved plan was not executed (PlannerLoop::refusal in
+// firmware/planner_loop.hpp); the cycle then falls back to the plan it is
+// executing.
 enum class PlanRefusal : std::uint8_t {
   no_plan,              // no finite strategy: diverged, invalid input, or no iteration done
   body_clearance,       // the ego's body would close on another's benign prediction

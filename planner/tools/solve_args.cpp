@@ -80,7 +80,8 @@ std::string parse_solve_args(int argc, const char* const* argv, SolveArgs& args)
       const std::string start = value;
       if (start != "settle" && start != "others-keep-lanes")
         return "--cold-start is settle or others-keep-lanes, got \"" + start + "\"";
-      args.cold_start = start;
+      args.cold_start =
+          start == "settle" ? planner::ColdStart::settle : planner::ColdStart::others_keep_lanes;
     } else if (flag == "--out") {
       args.out = value;
     } else {

@@ -1,7 +1,10 @@
 #pragma once
 // Command line of vigil-solve, parsed into plain values with one message per
 // mistake.
+#include <optional>
 #include <string>
+
+#include "planner/solver/options.hpp"
 
 namespace vigil::tools {
 
@@ -17,9 +20,9 @@ struct SolveArgs {
   int max_iterations = 0;          // 0: the solver's default
   double tol_x = 0;                // 0: the solver's default (m, rad, m/s)
   double polish_step_floor = 0;    // 0: the solver's default; 1: no relaxed steps
-  // The first plan of a cold solve (ColdStart) as given; empty: the game's own
+  // The first plan of a cold solve as given; none: the game's own
   // (planner/scenarios/game_settings.hpp).
-  std::string cold_start;
+  std::optional<planner::ColdStart> cold_start;
 };
 
 // Returns an empty string on success or the reason the arguments are wrong.

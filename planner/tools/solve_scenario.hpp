@@ -44,9 +44,7 @@ int solve_and_write(const SolveArgs& args, Spec (*make)(int adversarial_steps),
   if (args.max_iterations > 0) opt.max_iterations = args.max_iterations;
   if (args.tol_x > 0) opt.tol_x = Scalar(args.tol_x);
   if (args.polish_step_floor > 0) opt.polish_step_floor = Scalar(args.polish_step_floor);
-  if (!args.cold_start.empty())
-    opt.cold_start = args.cold_start == "settle" ? planner::ColdStart::settle
-                                                 : planner::ColdStart::others_keep_lanes;
+  if (args.cold_start) opt.cold_start = *args.cold_start;
 
   if (!args.warm_start.empty()) {
     std::ifstream in(args.warm_start);

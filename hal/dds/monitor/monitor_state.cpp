@@ -135,13 +135,13 @@ std::string MonitorState::snapshot(int domain, int publishers, Clock::time_point
       "deadlines   overruns %u  slips %u  fallbacks %u  infeasible %u  rejected %u  late ticks "
       "%u\n",
       c.overruns, c.slips, c.fallbacks, c.infeasible_plans, c.rejected_inputs, c.command_late);
-  // Drops: refused by the publisher's ring; lost: taken, then not written.
   // Why solved plans were not executed (each such cycle also falls back).
   const auto* r = c.refused_by_reason;
   out += format("refused     body %u  benign %u  conduct %u  worse than fallback %u  no plan %u\n",
                 r[int(hal::PlanRefusal::body_clearance)],
                 r[int(hal::PlanRefusal::benign_clearance)], r[int(hal::PlanRefusal::conduct)],
                 r[int(hal::PlanRefusal::worse_than_fallback)], r[int(hal::PlanRefusal::no_plan)]);
+  // Drops: refused by the publisher's ring; lost: taken, then not written.
   out += format("telemetry   drops %u  lost behind the link %u  link-down cycles %u\n",
                 c.telemetry_drops, c.telemetry_lost, c.telemetry_down_cycles);
   out += format(
