@@ -24,12 +24,19 @@ struct GameSettings {
 // more with either (planner/solver/options.hpp), and from the settling start
 // the shorter inner budget converges none of ColdStart's ten mid-manoeuvre
 // states.
+// Its plans converge linearly, by 0.9-0.97 per iteration, so tol_x = 1e-3
+// buys no accuracy: against plans iterated 400 times at 1e-4, those at 1e-3
+// are 0.10-0.17 m away, those at 5e-3 (the margin every row aims inside)
+// 0.13-0.18 m, with the same costs to 1e-4 and the same closest approach
+// to 1 mm. It saves the last 10-20 iterations of every solve: the warm
+// re-solve at T_adv 0.5 s takes 12 instead of 34.
 template <typename Scalar, int K>
 struct GameSettings<IntersectionSpec<Scalar, K>> {
   static SolverOptions<Scalar> options() {
     SolverOptions<Scalar> o;
     o.cold_start = ColdStart::others_keep_lanes;
     o.max_inner_iterations_cold = 20;
+    o.tol_x = Scalar(5e-3);
     return o;
   }
 };

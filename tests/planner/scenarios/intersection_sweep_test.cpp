@@ -15,6 +15,7 @@ using Spec = scenario::IntersectionSpec<double, 150>;
 using Solver = IlqSolver<Spec>;
 
 static Spec g_spec;  // the game of the last solve_at
+const double kTolX = scenario::solver_options<Spec>().tol_x;  // the game's own (5e-3)
 
 const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
   Spec& spec = g_spec;
@@ -25,7 +26,7 @@ const Solver::Stats& solve_at(double t_adv_s, Solver::WS& ws) {
 TEST(IntersectionSweep, TAdv0ConvergesKeepingSixMetres) {
   static Solver::WS ws;
   solve_at(0.0, ws);
-  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged, kTolX);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
@@ -33,7 +34,7 @@ TEST(IntersectionSweep, TAdv0ConvergesKeepingSixMetres) {
 TEST(IntersectionSweep, TAdv0p5ConvergesKeepingSixMetres) {
   static Solver::WS ws;
   solve_at(0.5, ws);
-  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged, kTolX);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }
@@ -41,7 +42,7 @@ TEST(IntersectionSweep, TAdv0p5ConvergesKeepingSixMetres) {
 TEST(IntersectionSweep, TAdv1ConvergesKeepingSixMetres) {
   static Solver::WS ws;
   solve_at(1.0, ws);
-  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged);
+  vigil::test::expect_plan_status(g_spec, ws, SolveStatus::converged, kTolX);
   vigil::test::expect_finite<Spec>(ws);
   EXPECT_GE(vigil::test::min_separation_m<Spec>(ws), 6.0 - 1e-3);
 }

@@ -45,9 +45,10 @@ void expect_finite(const WS& ws) {
   }
 }
 
-// A solve that claims success must have met the constraints.
+// A solve that claims success must have met the constraints, and passed
+// the convergence test of the tol_x it was given.
 template <typename Stats>
-void expect_status(const Stats& st, SolveStatus want) {
+void expect_status(const Stats& st, SolveStatus want, double tol_x = 1e-3) {
   EXPECT_EQ(planner::to_string(st.status), std::string(planner::to_string(want)))
       << "iterations " << st.iterations << ", outer " << st.outer_iterations << ", max violation "
       << st.max_violation << " (row " << st.worst_row << ", step " << st.worst_step << ")";
@@ -56,7 +57,7 @@ void expect_status(const Stats& st, SolveStatus want) {
     EXPECT_LE(st.max_violation, 1e-3);
     // The convergence test passed on the last step, which may be relaxed
     // down to the default floor of 1/8 (SolverOptions::polish_step_floor).
-    EXPECT_LT(st.last_change, 1e-3);
+    EXPECT_LT(st.last_change, tol_x);
     EXPECT_GE(st.last_step_scale, 0.125);
     EXPECT_LE(st.last_step_scale, 1.0);
   }
@@ -68,8 +69,8 @@ void expect_status(const Stats& st, SolveStatus want) {
 // expect_status, with the plan's violation recomputed independently: it must
 // be the one the solver reports, and it is what the status is judged on.
 template <typename Spec, typename WS>
-void expect_plan_status(const Spec& spec, const WS& ws, SolveStatus want) {
-  expect_status(ws.stats, want);
+void expect_plan_status(const Spec& spec, const WS& ws, SolveStatus want, double tol_x = 1e-3) {
+  expect_status(ws.stats, want, tol_x);
   const double v = planner::test::plan_violation_by_math_md(spec, ws);
   EXPECT_NEAR(v, ws.stats.max_violation, 1e-9);
   if (ws.stats.status == SolveStatus::converged) {
