@@ -55,38 +55,43 @@ TEST(IntersectionRecedingHorizon, AbsoluteWindowReSolvesAreTheSubgame) {
 // The relative window, as the firmware runs it: every re-solve is a new
 // game (its window covers one more step of the shifted plan), each starts
 // with the predictor step (IlqSolver::predicts), and at least
-// `min_converged` of them converge, in a median of 30 iterations or fewer.
+// `min_converged` of them converge, in a median of 12 iterations or fewer,
+// the first of them (vigil-bench's warm row) in `max_first` or fewer.
 template <typename Spec>
-void expect_new_games_mostly_converge_fast(Spec& spec, int min_converged) {
+void expect_new_games_mostly_converge_fast(Spec& spec, int min_converged, int max_first) {
   const test::Record run = test::receding(spec);
-  std::cout << "[          ] " << run << "; median " << test::median_warm(run) << '\n';
+  std::cout << "[          ] " << run << "; median " << test::median_warm(run) << ", first "
+            << run.iterations[0] << '\n';
   expect_no_failure(run);
   ASSERT_EQ(run.cold_status, SolveStatus::converged);
   EXPECT_EQ(run.predicted, test::kResolves);
   EXPECT_EQ(run.dishonest, 0);
   EXPECT_GE(run.count[int(SolveStatus::converged)], min_converged);
   EXPECT_LE(run.max_violation_after_first_converged, SolverOptions<double>{}.tol_constraint);
-  EXPECT_LE(test::median_warm(run), 30);
+  EXPECT_LE(test::median_warm(run), 12);
+  EXPECT_LE(run.iterations[0], max_first);
 }
 
-// T_adv = 0.5 s. Measured (2026-12-24): 199 of 200 converged, median 18
-// iterations (mean 22.5), every plan within its rows; with `predictor_step`
-// off all 200 converge in a median of 114 (mean 106) and this test fails
-// on the median.
+// T_adv = 0.5 s. Measured (2026-12-24, the game's tol_x of 5e-3): 199 of
+// 200 converged, median 7 iterations (mean 8.4), the first in 12, every
+// plan within its rows. At tol_x 1e-3 the median was 18 and the first 34,
+// and this test fails on both; with `predictor_step` off too, the median
+// was 114.
 TEST(IntersectionRecedingHorizon, RelativeWindowReSolvesStartFromAPredictor) {
   static auto spec = scenario::intersection<double, 150>(5);
-  expect_new_games_mostly_converge_fast(spec, 190);
+  expect_new_games_mostly_converge_fast(spec, 190, 20);
 }
 
 // T_adv = 1 s. The predictor's first step leaves some re-solves on a row
 // broken at the penalty cap, and those need the lambda steps a feasible
-// start allows there (warm_cap_steps). Measured (2026-12-24): 190 of 200
-// converged, median 18 (mean 46.9); without the cap steps 173 converge
-// (this test fails on the count); without the predictor 197 in a median of
-// 96 (it fails on the median), and without either (338817d) 191 in 96.
+// start allows there (warm_cap_steps). Measured (2026-12-24, tol_x 5e-3):
+// 199 of 200 converged, median 8 (mean 10.3), the first in 31. At tol_x
+// 1e-3: 200 in a median of 18, and this test fails on the median; earlier
+// there, without the cap steps 173 converged (it fails on the count), and
+// without the predictor 197 in a median of 96.
 TEST(IntersectionRecedingHorizon, RelativeWindowAtTAdv1ReSolvesMostlyConvergeFast) {
   static auto spec = scenario::intersection<double, 150>(10);
-  expect_new_games_mostly_converge_fast(spec, 185);
+  expect_new_games_mostly_converge_fast(spec, 185, 40);
 }
 
 // The predictor needs every R_ii positive: with an input weight of 0 the
