@@ -27,9 +27,9 @@ struct GameSettings {
 // Its plans converge linearly, by 0.9-0.97 per iteration, so tol_x = 1e-3
 // buys no accuracy: against plans iterated 400 times at 1e-4, those at 1e-3
 // are 0.10-0.17 m away, those at 5e-3 (the margin every row aims inside)
-// 0.13-0.18 m, with the same costs to 1e-4 and the same closest approach
-// to 1 mm. It saves the last 10-20 iterations of every solve: the warm
-// re-solve at T_adv 0.5 s takes 12 instead of 34.
+// 0.13-0.18 m, the ego's cost within 0.17 % and 0.27 % of theirs, the
+// closest approach the same to 1 mm. It ends each solve 7-22 iterations
+// sooner: the warm re-solve at T_adv 0.5 s takes 12 instead of 34.
 template <typename Scalar, int K>
 struct GameSettings<IntersectionSpec<Scalar, K>> {
   static SolverOptions<Scalar> options() {
