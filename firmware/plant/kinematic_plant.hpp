@@ -40,6 +40,7 @@ class KinematicPlant final : public hal::VehicleStateSource, public hal::Actuato
     min_separation_m_ = 1e30;
     state_ = spec.x0;
     for (int i = 0; i < P::N; ++i) v_ref_[i] = double(planner::speed_reference(spec, i));
+    bends_ = planner::control::lane_bends_of(spec);
   }
 
   bool read(hal::VehicleStates& out) override {
@@ -99,7 +100,7 @@ class KinematicPlant final : public hal::VehicleStateSource, public hal::Actuato
     if constexpr (I == 0) {
       u << Scalar(ego_u_[0]), Scalar(ego_u_[1]);
     } else {
-      u = planner::control::keep_lane_control<I>(spec_, xi, v_ref_[I]);
+      u = planner::control::keep_lane_control<I>(spec_, xi, v_ref_[I], bends_[I]);
     }
     return u;
   }
@@ -110,6 +111,7 @@ class KinematicPlant final : public hal::VehicleStateSource, public hal::Actuato
   bool started_ = false;
   typename P::State state_ = P::State::Zero();
   std::array<double, P::N> v_ref_{};
+  planner::control::GameLaneBends<Spec> bends_{};
   std::array<double, 2> ego_u_{0, 0};
   double min_separation_m_ = 1e30;
 };

@@ -48,14 +48,15 @@ inline double clampd(double v, double lim) { return std::max(-lim, std::min(lim,
 
 // Bicycle6 (omega, j) toward the lane centre at speed v_ref, or braking at
 // most `decel` when v_ref is 0 (the jerk bound keeps it comfortable).
+// phi_ff_rad: the steering angle the lane's own bend asks for (lane_bends.hpp).
 struct CarCommand {
   double steer_rate_rad_s, jerk_m_s3;
 };
 
 inline CarCommand keep_lane_car(const LaneError& e, double v, double phi, double a, double v_ref,
-                                const LaneKeepingGains& g) {
-  const double phi_des =
-      clampd(g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad, g.max_steer_rad);
+                                const LaneKeepingGains& g, double phi_ff_rad = 0) {
+  const double phi_des = clampd(
+      phi_ff_rad + g.lateral_rad_per_m * e.lateral_m - g.heading * e.heading_rad, g.max_steer_rad);
   const double a_des = clampd(g.speed * (v_ref - v), g.max_accel_m_s2);
   return {clampd(g.steer_rate * (phi_des - phi), g.max_steer_rate_rad_s),
           clampd(g.accel * (a_des - a), g.max_jerk_m_s3)};

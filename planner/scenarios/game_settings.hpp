@@ -19,8 +19,8 @@ struct GameSettings {
 // others in their lanes starts the game near its plans. From there the cold
 // solve at T_adv 0 spent 40 of its 129 iterations in one inner solve cycling
 // at fixed multipliers; half that inner budget ends such a cycle with a
-// multiplier update (cold: 110 and 113 iterations at T_adv 0 and 0.5 s,
-// against 147 and 183). The pair is this game's: oncoming's SIL runs collide
+// multiplier update (cold at 038c49b: 110 and 113 iterations at T_adv 0 and
+// 0.5 s, against 147 and 183). The pair is this game's: oncoming's SIL runs collide
 // more with either (planner/solver/options.hpp), and from the settling start
 // the shorter inner budget converges none of ColdStart's ten mid-manoeuvre
 // states.

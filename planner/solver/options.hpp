@@ -11,8 +11,8 @@ enum class ColdStart : std::uint8_t {
   // straightened, speed held. The nearest to "nobody does anything".
   settle,
   // The firmware's benign prediction (planner/control/benign_prediction.hpp):
-  // every other player keeps its own lane at the speed it has at x_0, and
-  // the ego settles. Settling leaves the intersection's left turner going
+  // every other player keeps its own lane at the speed it has at x_0,
+  // slower in the lane's bends, and the ego settles. Settling leaves the intersection's left turner going
   // straight on, 86 m out of its lane; from this start the intersection's
   // cold solves take fewer iterations (0.5 s: 99 instead of 183). Not the
   // default: in oncoming's SIL runs, where a cold restart finds the other

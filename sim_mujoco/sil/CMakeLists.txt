@@ -3,7 +3,6 @@ find_package(nlohmann_json REQUIRED)
 add_library(vigil_sil STATIC
   behaviours.cpp
   campaign.cpp
-  lane_bends.cpp
   sil_metrics.cpp
   sil_options.cpp
   sil_run.cpp

@@ -170,7 +170,7 @@ AgentTargets AgentController::targets(double t_s, const AgentView& self, double 
   }
   if (!self.is_car) return {clampd(0.3 * e.lateral_m - 1.5 * e.heading_rad, 1.0), speed};
   // The bend ahead: slow for it, and steer into it a servo lag (0.3 s) early.
-  const double s = bends_.arc_length_m(self.x, self.y);
+  const double s = planner::control::arc_length_m(lane_, self.x, self.y);
   const double into_bend = std::atan(self.wheelbase_m * bends_.curvature_1_m(s + 0.3 * self.v));
   const double steer = into_bend + clampd(0.12 * e.lateral_m - 0.8 * e.heading_rad, 0.3);
   return {clampd(steer, self.max_steer_rad), std::min(speed, bends_.speed_cap_m_s(s, v_ref_))};

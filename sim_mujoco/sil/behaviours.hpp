@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "planner/control/lane_bends.hpp"
 #include "planner/control/lane_keeping.hpp"
 #include "planner/costs/polyline.hpp"
-#include "sim_mujoco/sil/lane_bends.hpp"
 
 namespace vigil::sim {
 
@@ -73,7 +73,7 @@ class AgentController {
   AgentTargets track_point(const AgentView& self, double px, double py, double speed) const;
   Behaviour behaviour_;
   planner::Polyline<double> lane_;
-  LaneBends bends_;
+  planner::control::LaneBends<double, planner::Polyline<double>::kMaxPoints> bends_;
   double v_ref_;
   Lapse lapse_;
   const std::vector<ReplaySample>* replay_;

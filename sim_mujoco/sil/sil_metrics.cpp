@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/control/lane_bends.hpp"
+
 namespace vigil::sim {
 namespace {
 
@@ -46,26 +48,10 @@ double point_to_box_m(const double car[3], double px, double py, const Footprint
   return std::sqrt(ox * ox + oy * oy);
 }
 
-double arc_length_m(const planner::Polyline<double>& lane, double px, double py) {
-  double best_d2 = 1e300, best_s = 0, s0 = 0;
-  for (int k = 0; k + 1 < lane.count; ++k) {
-    const auto a = lane.points[k], b = lane.points[k + 1];
-    const double ex = b(0) - a(0), ey = b(1) - a(1), len2 = ex * ex + ey * ey;
-    double t = ((px - a(0)) * ex + (py - a(1)) * ey) / len2;
-    t = std::clamp(t, 0.0, 1.0);
-    const double qx = a(0) + t * ex - px, qy = a(1) + t * ey - py, d2 = qx * qx + qy * qy;
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best_s = s0 + t * std::sqrt(len2);
-    }
-    s0 += std::sqrt(len2);
-  }
-  return best_s;
-}
-
 double progress_m(const planner::Polyline<double>& lane, const double start[2],
                   const double end[2]) {
-  return arc_length_m(lane, end[0], end[1]) - arc_length_m(lane, start[0], start[1]);
+  return planner::control::arc_length_m(lane, end[0], end[1]) -
+         planner::control::arc_length_m(lane, start[0], start[1]);
 }
 
 double lateral_accel_m_s2(double speed_m_s, double steer_rad, double wheelbase_m) {

@@ -20,8 +20,6 @@ struct Footprint {
 bool boxes_overlap(const double a[3], const double b[3], const Footprint& f);
 // Distance from a point to a car's rectangle (0 inside).
 double point_to_box_m(const double car[3], double px, double py, const Footprint& f);
-// Arc length of the nearest point on the polyline (m).
-double arc_length_m(const planner::Polyline<double>& lane, double px, double py);
 // How far along the lane (arc length, m) from the start position to the end
 // position; negative when the end is behind the start.
 double progress_m(const planner::Polyline<double>& lane, const double start[2],

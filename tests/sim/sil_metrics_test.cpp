@@ -8,6 +8,8 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/control/lane_bends.hpp"
+
 namespace vigil::sim {
 namespace {
 
@@ -100,8 +102,8 @@ planner::Polyline<double> bent_lane() {
 
 TEST(SilMetrics, ProgressIsTheArcLengthAlongABentLane) {
   const planner::Polyline<double> lane = bent_lane();
-  EXPECT_DOUBLE_EQ(arc_length_m(lane, 0.5, 4.0), 4.0);
-  EXPECT_DOUBLE_EQ(arc_length_m(lane, 7.0, 9.0), 17.0);  // on the second leg
+  EXPECT_DOUBLE_EQ(planner::control::arc_length_m(lane, 0.5, 4.0), 4.0);
+  EXPECT_DOUBLE_EQ(planner::control::arc_length_m(lane, 7.0, 9.0), 17.0);  // second leg
   const double start[2] = {0.5, 4.0}, end[2] = {7.0, 9.0};
   // Around the corner: 6 + 7 m, not the 7.1 m straight line.
   EXPECT_DOUBLE_EQ(progress_m(lane, start, end), 13.0);

@@ -3,3 +3,4 @@
 vigil_test(vigil-test-dynamics unit dynamics_test.cpp)
 vigil_test(vigil-test-costs unit costs_test.cpp constraints_test.cpp)
 vigil_test(vigil-test-lq unit lq_nash_test.cpp)
+vigil_test(vigil-test-lane-bends unit lane_bends_test.cpp)
