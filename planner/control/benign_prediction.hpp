@@ -48,7 +48,7 @@ typename Spec::P::template Model<I>::Control keep_lane_control(
     c = keep_lane_car(e, v, double(xi(M::kSteeringIndex)), double(xi(5)),
                       bends.speed_cap_m_s(s, v_ref_m_s), g, phi_ff);
   } else {
-    c = keep_lane_walker(e, double(xi(3)), v_ref_m_s, g);
+    c = keep_lane_walker(e, v, v_ref_m_s, g);
   }
   typename M::Control u;
   u << Scalar(c.steer_rate_rad_s), Scalar(c.jerk_m_s3);

@@ -20,10 +20,11 @@ struct GameSettings {
 // solve at T_adv 0 spent 40 of its 129 iterations in one inner solve cycling
 // at fixed multipliers; half that inner budget ends such a cycle with a
 // multiplier update (cold at 038c49b: 110 and 113 iterations at T_adv 0 and
-// 0.5 s, against 147 and 183). The pair is this game's: oncoming's SIL runs collide
-// more with either (planner/solver/options.hpp), and from the settling start
-// the shorter inner budget converges none of ColdStart's ten mid-manoeuvre
-// states.
+// 0.5 s, against 147 and 183). The pair is this game's: oncoming's SIL runs
+// collide more with either (planner/solver/options.hpp), and from the
+// settling start the shorter inner budget converges none of ColdStart's ten
+// mid-manoeuvre states.
+//
 // Its plans converge linearly, by 0.9-0.97 per iteration, so tol_x = 1e-3
 // buys no accuracy: against plans iterated 400 times at 1e-4, those at 1e-3
 // are 0.10-0.17 m away, those at 5e-3 (the margin every row aims inside)

@@ -12,9 +12,10 @@ enum class ColdStart : std::uint8_t {
   settle,
   // The firmware's benign prediction (planner/control/benign_prediction.hpp):
   // every other player keeps its own lane at the speed it has at x_0,
-  // slower in the lane's bends, and the ego settles. Settling leaves the intersection's left turner going
-  // straight on, 86 m out of its lane; from this start the intersection's
-  // cold solves take fewer iterations (0.5 s: 99 instead of 183). Not the
+  // slower in the lane's bends, and the ego settles. Settling leaves the
+  // intersection's left turner going straight on, 86 m out of its lane;
+  // from this start the intersection's cold solves take fewer iterations
+  // (0.5 s: 99 instead of 183, before its other settings). Not the
   // default: in oncoming's SIL runs, where a cold restart finds the other
   // car drifting toward the ego, starting it back in its lane led 18 of the
   // 20 distracted runs at T_adv 4 s into a collision (settling: none). The
