@@ -58,6 +58,10 @@ class DdsTelemetry final : public TelemetrySink {
   std::uint64_t write_errors() const { return write_errors_.load(std::memory_order_acquire); }
   int max_subscribers() const { return max_subscribers_.load(std::memory_order_acquire); }
   std::size_t status_queued() const { return status_.size(); }
+  // Every ring empty: the writer thread has taken all the loop published.
+  bool drained() const {
+    return status_.size() == 0 && events_.size() == 0 && plans_.size() == 0 && states_.size() == 0;
+  }
 
  private:
   bool up() const { return up_.load(std::memory_order_acquire); }

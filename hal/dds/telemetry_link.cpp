@@ -1,7 +1,9 @@
 #include "hal/dds/telemetry_link.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 
 #include "hal/dds/dds_telemetry.hpp"
 #include "hal/dds/topics.hpp"
@@ -39,6 +41,12 @@ bool TelemetryLink::open(const char* program, long domain) {
 TelemetrySink& TelemetryLink::sink() {
   if (impl_) return impl_->link;
   return none_;
+}
+
+void TelemetryLink::wait_drained(int max_ms) {
+  if (!impl_) return;
+  for (int ms = 0; ms < max_ms && !impl_->link.drained(); ++ms)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 void TelemetryLink::close(const LoopCounters& loop) {

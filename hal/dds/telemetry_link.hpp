@@ -21,6 +21,11 @@ class TelemetryLink {
   bool open(const char* program, long domain);
   // The link when opened, else a sink that accepts and forgets.
   TelemetrySink& sink();
+  // A lockstep run publishes faster than real time, and on a loaded machine
+  // its best-effort rings (4 plans, 4 states) can fill before the writer
+  // thread runs: such a run waits here after each cycle, up to max_ms, for
+  // the writer to take what it published. A loop in real time never calls it.
+  void wait_drained(int max_ms);
   // Flushes the reliable samples to subscribers, leaves the domain and
   // prints the link's accounts beside the loop's.
   void close(const LoopCounters& loop);

@@ -21,6 +21,8 @@ bool TelemetryLink::open(const char* program, long) {
 
 TelemetrySink& TelemetryLink::sink() { return none_; }
 
+void TelemetryLink::wait_drained(int) {}
+
 void TelemetryLink::close(const LoopCounters&) {}
 
 }  // namespace vigil::hal::dds

@@ -205,6 +205,7 @@ int run(const SilOptions& o, const Spec& spec, const std::string& models_dir,
   const bool tty = isatty(STDERR_FILENO) != 0;
   for (int c = 0; c < cycles; ++c) {
     loop.run_cycle();
+    if (o.telemetry && !clock.paced()) link.wait_drained(50);
     const auto& st = loop.last_stats();
     // A cycle without a solve (SAFE_STOP, a rejected input) still holds the
     // last solve's numbers; they are that solve's, counted once.
